@@ -1,0 +1,7 @@
+# The method: no middleware, no threads, no I/O beyond config parsing.
+vtt_add_library(core
+  SOURCES
+    # interval/
+    # ode/
+    # model/
+  PUBLIC_LIBS Eigen3::Eigen)

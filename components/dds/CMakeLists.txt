@@ -1,0 +1,1 @@
+# transport: vendor-neutral API, fastdds/ and cyclonedds/ backends
