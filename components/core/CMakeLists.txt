@@ -2,6 +2,8 @@
 vtt_add_library(core
   SOURCES
     # interval/
+    interval/interval.cpp
+    interval/elementary.cpp
     # ode/
     # model/
   PUBLIC_LIBS Eigen3::Eigen)

@@ -1,1 +1,2 @@
 # tests for tests/unit/core
+add_subdirectory(interval)

@@ -1,0 +1,139 @@
+#pragma once
+// Directed rounding without touching the FPU rounding mode.
+//
+// Every function here returns a bound on the exact real result of one IEEE-754 binary64
+// operation: *_down(...) <= exact <= *_up(...). The operation is done in the default
+// round-to-nearest mode (which IEEE-754 makes correctly rounded for + - * / sqrt, so the
+// nearest double is at most half an ulp away) and then moved one double outward. Where the
+// exact result is cheaply known to be representable (a zero operand, an exact sum detected by
+// TwoSum) it is kept, so that exact computations stay tight.
+//
+// Assumptions, all true for gcc/clang on x86_64 with SSE2 (the only target of vtt):
+// - round-to-nearest is the current mode (vtt never changes it);
+// - no excess precision (SSE2, not x87) and no floating-point contraction into FMA
+//   (-std=c++20 without GNU extensions sets -ffp-contract=off; -ffast-math is never used).
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace vtt::rounding {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Smallest double strictly greater than x (identity on +inf and NaN, -inf -> -DBL_MAX).
+/// Same as std::nextafter(x, +inf) but inlined bit arithmetic (nextafter is a libm call).
+inline double next_up(double x) noexcept {
+  if (!(x < kInf)) return x;                                       // +inf or NaN
+  if (x == 0.0) return std::numeric_limits<double>::denorm_min();  // +0 and -0
+  auto bits = std::bit_cast<std::uint64_t>(x);
+  bits = (x > 0.0) ? bits + 1 : bits - 1;  // bit patterns are monotone per sign
+  return std::bit_cast<double>(bits);
+}
+
+/// Largest double strictly less than x (identity on -inf and NaN, +inf -> DBL_MAX).
+inline double next_down(double x) noexcept { return -next_up(-x); }
+
+/// x moved n doubles upward (n small: used to widen libm results by their error bound).
+inline double next_up_n(double x, int n) noexcept {
+  for (int i = 0; i < n; ++i) x = next_up(x);
+  return x;
+}
+inline double next_down_n(double x, int n) noexcept {
+  for (int i = 0; i < n; ++i) x = next_down(x);
+  return x;
+}
+
+/// Exact error of s = fl(a + b) by Knuth's TwoSum. The error is exact whenever no intermediate
+/// overflows; an overflow makes it inf or NaN (infinities propagate through the remaining
+/// operations), never a finite number, so a finite result can be trusted.
+inline double two_sum_error(double a, double b, double s) noexcept {
+  const double bb = s - a;
+  return (a - (s - bb)) + (b - bb);
+}
+
+inline double add_down(double a, double b) noexcept {
+  const double s = a + b;
+  const double e = two_sum_error(a, b, s);
+  // e >= 0 and finite: exact sum is s + e >= s. Otherwise (e < 0, inf, NaN) step down; NaN
+  // (an empty operand) stays NaN and -inf stays -inf.
+  return (e >= 0.0 && e < kInf) ? s : next_down(s);
+}
+
+inline double add_up(double a, double b) noexcept {
+  const double s = a + b;
+  const double e = two_sum_error(a, b, s);
+  return (e <= 0.0 && e > -kInf) ? s : next_up(s);
+}
+
+inline double sub_down(double a, double b) noexcept { return add_down(a, -b); }
+inline double sub_up(double a, double b) noexcept { return add_up(a, -b); }
+
+/// Number of significant bits of x's significand (from its leading to its trailing 1 bit), for
+/// finite nonzero x, subnormals included. A product of significands with m and n significant
+/// bits has at most m + n bits, so it is exactly representable when m + n <= 53.
+inline int significant_bits(double x) noexcept {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const std::uint64_t exponent = (bits >> 52U) & 0x7ffU;
+  const std::uint64_t significand =
+      (bits & ((std::uint64_t{1} << 52U) - 1)) | (std::uint64_t{exponent != 0} << 52U);
+  return static_cast<int>(std::bit_width(significand)) - std::countr_zero(significand);
+}
+
+/// True when p = fl(a * b) is the exact product: a short enough pair of significands and a
+/// normal (not underflowed, not overflowed) result. Conservative: false never means exact.
+inline bool product_is_exact(double a, double b, double p) noexcept {
+  const double m = std::fabs(p);
+  return m >= std::numeric_limits<double>::min() && m < kInf &&
+         significant_bits(a) + significant_bits(b) <= 53;
+}
+
+/// Products in the interval sense: 0 * anything = 0 (also 0 * inf, which is a limit of
+/// products of reals with one factor zero). Exact products (small integers, powers of two,
+/// short significands) are kept; others move one double outward.
+inline double mul_down(double a, double b) noexcept {
+  if (a == 0.0 || b == 0.0) return 0.0;
+  const double p = a * b;
+  return product_is_exact(a, b, p) ? p : next_down(p);
+}
+inline double mul_up(double a, double b) noexcept {
+  if (a == 0.0 || b == 0.0) return 0.0;
+  const double p = a * b;
+  return product_is_exact(a, b, p) ? p : next_up(p);
+}
+
+/// True when q = fl(a / b) is the exact quotient: q * b is then computed exactly (same test as
+/// for products) and equals a.
+inline bool quotient_is_exact(double a, double b, double q) noexcept {
+  const double p = q * b;
+  return product_is_exact(q, b, p) && p == a;
+}
+
+/// Quotients, b != 0. 0 / b = 0 and finite / inf = 0 are exact (the latter as a limit: the
+/// interval code only uses it as an infimum/supremum).
+inline double div_down(double a, double b) noexcept {
+  if (a == 0.0 || (std::isinf(b) && std::isfinite(a))) return 0.0;
+  const double q = a / b;
+  return quotient_is_exact(a, b, q) ? q : next_down(q);
+}
+inline double div_up(double a, double b) noexcept {
+  if (a == 0.0 || (std::isinf(b) && std::isfinite(a))) return 0.0;
+  const double q = a / b;
+  return quotient_is_exact(a, b, q) ? q : next_up(q);
+}
+
+/// Square roots of x >= 0 (callers clamp negative parts away). Exact roots (r * r == x with a
+/// short r, e.g. perfect squares) are kept.
+inline double sqrt_down(double x) noexcept {
+  if (x == 0.0 || x == kInf) return x;
+  const double r = std::sqrt(x);
+  if (quotient_is_exact(x, r, r)) return r;
+  return next_down(r);  // r > 0 for x > 0, and next_down(r) >= 0
+}
+inline double sqrt_up(double x) noexcept {
+  if (x == 0.0 || x == kInf) return x;
+  const double r = std::sqrt(x);
+  return quotient_is_exact(x, r, r) ? r : next_up(r);
+}
+
+}  // namespace vtt::rounding
