@@ -1,0 +1,17 @@
+# Configuration conventions shared by every component: one YAML loader with file:line:column
+# errors, ROS 2 parameter files and ROS 2 command-line arguments (without depending on ROS 2).
+vtt_add_library(config
+  SOURCES
+    config_error.cpp
+    config_node.cpp
+    node_identity.cpp
+    node_parameters.cpp
+    parameter_file.cpp
+    parameter_set.cpp
+    parameter_value.cpp
+    ros_arguments.cpp
+    ros_names.cpp
+    scalar_text.cpp
+    spelling.cpp
+    yaml_loader.cpp
+  PUBLIC_LIBS yaml-cpp)
