@@ -5,5 +5,13 @@ vtt_add_library(core
     interval/interval.cpp
     interval/elementary.cpp
     # ode/
+    ode/expression_tape.cpp
+    ode/integration_result.cpp
+    ode/monomial_basis.cpp
+    ode/taylor_model.cpp
+    ode/taylor_sweep.cpp
+    ode/validated_integrator.cpp
     # model/
+    model/model.cpp
+    model/dubins_car.cpp
   PUBLIC_LIBS Eigen3::Eigen)

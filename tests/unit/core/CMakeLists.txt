@@ -1,2 +1,4 @@
 # tests for tests/unit/core
 add_subdirectory(interval)
+add_subdirectory(ode)
+add_subdirectory(model)

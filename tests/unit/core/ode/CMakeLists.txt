@@ -1,0 +1,13 @@
+vtt_add_test(taylor_model_test
+  SOURCES taylor_model_test.cpp
+  LIBS vtt::core
+  LABELS unit)
+vtt_add_test(validated_integrator_test
+  SOURCES validated_integrator_test.cpp
+  LIBS vtt::core
+  LABELS unit)
+vtt_add_test(integrator_soundness_test
+  SOURCES integrator_soundness_test.cpp
+  LIBS vtt::core
+  LABELS unit
+  TIMEOUT 600)

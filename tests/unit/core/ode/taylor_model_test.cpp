@@ -1,0 +1,113 @@
+// Taylor-model arithmetic: every operation's result, evaluated at sample points of the domain,
+// must enclose the exact operation applied to the operands' values (computed in long double
+// from the operands' polynomial values; the operands here have zero remainders so their values
+// are exact up to the long double evaluation).
+#include "core/ode/taylor_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace vtt {
+namespace {
+
+long double poly_value(const TaylorModel& t, const std::vector<double>& xi) {
+  const MonomialBasis& b = t.basis();
+  long double s = 0;
+  for (int m = 0; m < b.size(); ++m) {
+    long double term = t[m];
+    for (int v = 0; v < b.variables(); ++v) {
+      for (int e = 0; e < b.exponents(m)[v]; ++e) term *= xi[v];
+    }
+    s += term;
+  }
+  return s;
+}
+
+bool encloses(const TaylorModel& t, const std::vector<double>& xi, long double exact) {
+  const Interval e = t.evaluate(xi);
+  const long double tol = 1e-18L * (1 + std::fabs(exact));
+  return e.lower() <= exact + tol && exact - tol <= e.upper();
+}
+
+TaylorModel random_model(const MonomialBasis& b, std::mt19937_64& rng, double scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  TaylorModel t(b);
+  for (int m = 0; m < b.size(); ++m) t[m] = u(rng) * scale / (1 + b.degree(m));
+  return t;
+}
+
+TEST(MonomialBasis, SizesAndProducts) {
+  const MonomialBasis b(3, 4);
+  EXPECT_EQ(b.size(), 35);
+  EXPECT_EQ(b.degree(0), 0);
+  EXPECT_EQ(b.degree(MonomialBasis::linear(2)), 1);
+  const int sq = b.square(1);
+  ASSERT_GE(sq, 0);
+  EXPECT_EQ(b.product(MonomialBasis::linear(1), MonomialBasis::linear(1)), sq);
+  EXPECT_EQ(b.product(sq, sq),
+            b.product(b.product(sq, MonomialBasis::linear(1)), MonomialBasis::linear(1)));
+  EXPECT_EQ(b.product(b.product(sq, sq), MonomialBasis::linear(0)), -1);  // degree 5 > 4
+  EXPECT_THROW(MonomialBasis(12, 8), std::invalid_argument);
+}
+
+TEST(TaylorModel, OperationsEncloseExactValues) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int vars : {0, 1, 3, 5}) {
+    const MonomialBasis b(vars, 3);
+    for (int trial = 0; trial < 50; ++trial) {
+      const TaylorModel a = random_model(b, rng, 2.0);
+      const TaylorModel c = random_model(b, rng, 0.7);
+      TaylorModel sum(b), diff(b), prod(b), scaled(b), s(b), co(b);
+      tm_add(a, c, sum);
+      tm_sub(a, c, diff);
+      tm_mul_add(a, c, prod);
+      tm_scale(a, Interval(0.3, 0.31), scaled);
+      TaylorModel scratch[3] = {TaylorModel(b), TaylorModel(b), TaylorModel(b)};
+      tm_sin_cos(a, s, co, std::span<TaylorModel, 3>(scratch));
+      const Interval ba = a.bound();
+      for (int k = 0; k < 40; ++k) {
+        std::vector<double> xi(vars);
+        for (double& x : xi) x = k < 2 ? (k == 0 ? -1.0 : 1.0) : u(rng);
+        const long double va = poly_value(a, xi);
+        const long double vc = poly_value(c, xi);
+        EXPECT_TRUE(encloses(sum, xi, va + vc));
+        EXPECT_TRUE(encloses(diff, xi, va - vc));
+        EXPECT_TRUE(encloses(prod, xi, va * vc));
+        EXPECT_TRUE(encloses(scaled, xi, va * 0.3L) && encloses(scaled, xi, va * 0.31L));
+        EXPECT_TRUE(encloses(s, xi, std::sin(va))) << vars << " " << trial;
+        EXPECT_TRUE(encloses(co, xi, std::cos(va)));
+        EXPECT_TRUE(ba.lower() <= va + 1e-15L && va - 1e-15L <= ba.upper());
+      }
+    }
+  }
+}
+
+TEST(TaylorModel, BoundIsExactForQuadraticsInOneVariable) {
+  const MonomialBasis b(2, 3);
+  TaylorModel t(b);
+  t[0] = 1.0;
+  t[MonomialBasis::linear(0)] = 0.5;
+  t[b.square(0)] = 1.0;  // 1 + xi/2 + xi^2 on [-1, 1]: range [15/16, 5/2]
+  const Interval r = t.bound();
+  EXPECT_NEAR(r.lower(), 15.0 / 16.0, 1e-15);
+  EXPECT_NEAR(r.upper(), 2.5, 1e-15);
+  EXPECT_TRUE(r.contains(15.0 / 16.0) && r.contains(2.5));
+}
+
+TEST(TaylorModel, RemaindersPropagate) {
+  const MonomialBasis b(1, 2);
+  TaylorModel a(b), c(b), out(b);
+  a.set_constant(Interval(1.0, 2.0));
+  c.set_variable(Interval(-3.0, 3.0), 0);
+  tm_mul_add(a, c, out);  // [1, 2] * xi3, xi3 in [-3, 3]
+  EXPECT_TRUE(out.bound().contains(6.0) && out.bound().contains(-6.0));
+  EXPECT_TRUE(out.evaluate(std::vector<double>{1.0}).contains(6.0));
+  EXPECT_TRUE(out.evaluate(std::vector<double>{1.0}).contains(3.0));
+}
+
+}  // namespace
+}  // namespace vtt
