@@ -1,1 +1,58 @@
+add_subdirectory(messages)  # plain structs + validate(); vendor type support below (msgs work)
+add_subdirectory(fastdds/types)
+add_subdirectory(cyclonedds/types)
 # transport: vendor-neutral API, fastdds/ and cyclonedds/ backends
+#
+#   vtt::dds_transport   vendor-neutral pieces with no vendor dependency: vendor choice, QoS
+#                        profiles (YAML), topic names, events, the backend port interfaces
+#   vtt::dds_fastdds     Fast DDS 2.9 backend (private: fastrtps + generated types)
+#   vtt::dds_cyclonedds  Cyclone DDS 0.10 backend (private: ddsc + generated types)
+#   vtt::dds             what nodes link: Participant, Writer<T>, Reader<T> on either vendor
+
+vtt_add_library(dds_transport
+  SOURCES
+    transport/callback_guard.cpp
+    transport/command_line.cpp
+    transport/guid.cpp
+    transport/participant_options.cpp
+    transport/qos_policy_name.cpp
+    transport/qos_profile.cpp
+    transport/qos_profiles.cpp
+    transport/topic_name.cpp
+    transport/type_name_check.cpp
+    transport/vendor.cpp
+  PUBLIC_LIBS vtt::config)
+
+# The backends need the generated types of the msgs work; until they exist, skip them rather
+# than break configure for everyone working in this tree.
+if(TARGET vtt::dds_fastdds_types AND TARGET vtt::dds_cyclonedds_types)
+  vtt_add_library(dds_fastdds
+    SOURCES
+      fastdds/fastdds_endpoints.cpp
+      fastdds/fastdds_participant.cpp
+      fastdds/fastdds_qos.cpp
+      fastdds/fastdds_reader_listener.cpp
+      fastdds/fastdds_writer_listener.cpp
+    PUBLIC_LIBS vtt::dds_transport
+    PRIVATE_LIBS vtt::dds_fastdds_types fastrtps fastcdr)
+
+  vtt_add_library(dds_cyclonedds
+    SOURCES
+      cyclonedds/cyclonedds_domain.cpp
+      cyclonedds/cyclonedds_endpoints.cpp
+      cyclonedds/cyclonedds_participant.cpp
+      cyclonedds/cyclonedds_qos.cpp
+      cyclonedds/cyclonedds_reader_listener.cpp
+      cyclonedds/cyclonedds_writer_listener.cpp
+    PUBLIC_LIBS vtt::dds_transport
+    PRIVATE_LIBS vtt::dds_cyclonedds_types CycloneDDS::ddsc)
+
+  vtt_add_library(dds
+    SOURCES
+      transport/endpoint_factory.cpp
+      transport/participant.cpp
+    PUBLIC_LIBS vtt::dds_transport
+    PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds)
+else()
+  message(STATUS "vtt: DDS backends skipped until vtt::dds_fastdds_types/dds_cyclonedds_types exist")
+endif()

@@ -1,1 +1,3 @@
 # tests for tests/unit/dds
+add_subdirectory(transport)
+add_subdirectory(messages)

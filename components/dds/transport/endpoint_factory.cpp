@@ -1,0 +1,38 @@
+// Dispatches the public templates to the backend chosen at run time, for every type of
+// message_types.hpp (a type outside that list fails to link, by design).
+#include "dds/cyclonedds/backend.hpp"
+#include "dds/fastdds/backend.hpp"
+#include "dds/transport/message_types.hpp"
+#include "dds/transport/ports.hpp"
+
+namespace vtt::dds::detail {
+
+template <class T>
+std::unique_ptr<WriterPort<T>> make_writer_port(const std::shared_ptr<ParticipantPort>& participant,
+                                                const EndpointSpec& spec, WriterEvents events) {
+  if (participant->vendor() == Vendor::kFastDds) {
+    return fastdds::make_writer<T>(participant, spec, std::move(events));
+  }
+  return cyclonedds::make_writer<T>(participant, spec, std::move(events));
+}
+
+template <class T>
+std::unique_ptr<ReaderPort> make_reader_port(const std::shared_ptr<ParticipantPort>& participant,
+                                             const EndpointSpec& spec, SampleCallback<T> on_sample,
+                                             ReaderEvents events) {
+  if (participant->vendor() == Vendor::kFastDds) {
+    return fastdds::make_reader<T>(participant, spec, std::move(on_sample), std::move(events));
+  }
+  return cyclonedds::make_reader<T>(participant, spec, std::move(on_sample), std::move(events));
+}
+
+#define VTT_INSTANTIATE(T)                                                             \
+  template std::unique_ptr<WriterPort<T>> make_writer_port<T>(                         \
+      const std::shared_ptr<ParticipantPort>&, const EndpointSpec&, WriterEvents);     \
+  template std::unique_ptr<ReaderPort> make_reader_port<T>(                            \
+      const std::shared_ptr<ParticipantPort>&, const EndpointSpec&, SampleCallback<T>, \
+      ReaderEvents);
+VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_INSTANTIATE)
+#undef VTT_INSTANTIATE
+
+}  // namespace vtt::dds::detail
