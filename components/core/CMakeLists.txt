@@ -15,3 +15,6 @@ vtt_add_library(core
     model/model.cpp
     model/dubins_car.cpp
   PUBLIC_LIBS Eigen3::Eigen)
+# tracking/ and plant/: own libraries vtt::tracking and vtt::plant on top of vtt::core
+add_subdirectory(tracking)
+add_subdirectory(plant)

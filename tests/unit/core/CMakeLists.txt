@@ -2,3 +2,5 @@
 add_subdirectory(interval)
 add_subdirectory(ode)
 add_subdirectory(model)
+add_subdirectory(tracking)
+add_subdirectory(plant)

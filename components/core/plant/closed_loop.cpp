@@ -1,0 +1,110 @@
+#include "core/plant/closed_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/plant/dubins_plant.hpp"
+
+namespace vtt::plant {
+
+namespace {
+
+constexpr std::size_t kLocalWindow = 24;
+
+double box_margin(const StateBox& b, const Eigen::Vector3d& x, int n) {
+  double m = 1e300;
+  for (int i = 0; i < n; ++i) {
+    if (!b(i).contains(x[i])) return -1.0;
+    m = std::min({m, x[i] - b(i).lower(), b(i).upper() - x[i]});
+  }
+  return m;
+}
+
+double best_margin(const Tube& tube, const Eigen::Vector3d& x, int n, std::size_t lo,
+                   std::size_t hi, std::size_t& hint) {
+  double best = -1.0;
+  for (std::size_t k = lo; k <= hi; ++k) {
+    const double m = box_margin(tube.boxes[k].state, x, n);
+    if (m > best) {
+      best = m;
+      hint = k;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double tube_margin(const Tube& tube, const Eigen::Vector3d& x, tracking::CoverDims dims,
+                   std::size_t& hint) {
+  const int n = dims == tracking::CoverDims::kPose ? 3 : 2;
+  const std::size_t last = tube.boxes.size() - 1;
+  const std::size_t lo = hint > kLocalWindow ? hint - kLocalWindow : 0;
+  const std::size_t hi = std::min(hint + kLocalWindow, last);
+  std::size_t h = hint;
+  const double local = best_margin(tube, x, n, lo, hi, h);
+  if (local >= 0.0) {
+    // The local window decides unless a box outside it could be better; only the sign and a
+    // lower bound of the margin matter to the callers, so the local best is enough.
+    hint = h;
+    return local;
+  }
+  const double all = best_margin(tube, x, n, 0, last, h);
+  hint = h;
+  return all;
+}
+
+ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube& tube,
+                                 const StateBox& goal, const Eigen::Vector3d& x0,
+                                 const ClosedLoopSettings& cs) {
+  tracking::Tracker tracker(ts, tube, goal);
+  DisturbanceSource dist(cs.disturbance, cs.mode, cs.seed * 2 + 1, cs.switch_period_s);
+  std::size_t adversary_hint = 0;
+  dist.set_adversary([&tube, &adversary_hint, dims = cs.check_dims](const Eigen::Vector3d& x) {
+    return -tube_margin(tube, x, dims, adversary_hint);  // the adversary wants a small margin
+  });
+  DubinsPlant plant(x0, std::move(dist));
+  PoseSensor sensor(cs.sensor, cs.seed * 2 + 2);
+  ClosedLoopResult r;
+  r.min_margin = 1e300;
+  std::size_t hint = 0;
+  const auto observe = [&](double /*t*/, const Eigen::Vector3d& x) {
+    ++r.grid_points;
+    const double m = tube_margin(tube, x, cs.check_dims, hint);
+    r.min_margin = std::min(r.min_margin, m);
+    if (m < 0.0) ++r.exits;
+  };
+  observe(0.0, x0);
+  const double period = ts.control_period_s;
+  double stop_until = -1.0;  // once arrived: run until the final stop has expired
+  for (std::int64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (t > cs.max_time_s || (stop_until >= 0.0 && t >= stop_until)) break;
+    const StateBox pose = sensor.measure(plant.state());
+    const auto t_begin = std::chrono::steady_clock::now();
+    const tracking::CycleReport rep = tracker.cycle(pose, t, t + period);
+    if (cs.time_cycles) {
+      const std::chrono::duration<double, std::micro> us =
+          std::chrono::steady_clock::now() - t_begin;
+      r.cycle_us.push_back(us.count());
+    }
+    if (rep.command) {
+      const tracking::TrackerCommand& c = *rep.command;
+      if (!plant.submit({c.v, c.u, c.start_s, c.horizon_s})) ++r.rejected_commands;
+      if (rep.status == tracking::CycleStatus::kArrived) {
+        r.arrival_time_s = c.start_s;
+        stop_until = c.start_s + c.horizon_s + period;
+      }
+    }
+    plant.advance_to(t + period, observe, cs.grid_s);
+  }
+  r.arrived = tracker.arrived();
+  r.final_state = plant.state();
+  r.final_state_in_goal = contains(goal, r.final_state);
+  r.cycles = tracker.counters().cycles;
+  r.counters = tracker.counters();
+  return r;
+}
+
+}  // namespace vtt::plant

@@ -1,0 +1,72 @@
+#pragma once
+/// The simulated Dubins car: the true state, integrated in closed form (DubinsCar::flow) under
+/// piecewise-constant controls and disturbances. Used in-process by the closed-loop tests and the
+/// benchmark, and by the plant process.
+///
+/// Command semantics (the contract the tracker's validation relies on):
+/// - a command (v, u, start, horizon) is in force on [start, start + horizon) unless a later
+///   command starts earlier; a command whose start is already past when it is submitted is
+///   rejected (applying it late would run a different control sequence from the one validated);
+/// - when no command is in force the car is braked: it holds its pose exactly, forever
+///   (no disturbance acts on a braked car). This is what makes validating a command up to its
+///   horizon end sufficient: after that the robot does not move.
+/// - while a command is in force the applied controls are v (1 + d), u + e with the
+///   DisturbanceSource's (d, e), redrawn every switching period.
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "core/plant/disturbance_source.hpp"
+
+namespace vtt::plant {
+
+/// A control applied from `start_s` [s] for `horizon_s` [s] > 0: speed v [m/s], turn rate u
+/// [rad/s].
+struct PlantCommand {
+  double v = 0.0;
+  double u = 0.0;
+  double start_s = 0.0;
+  double horizon_s = 0.0;
+};
+
+class DubinsPlant {
+ public:
+  /// Called at every grid point and segment end while advancing: (time [s], true state).
+  using Observer = std::function<void(double, const Eigen::Vector3d&)>;
+
+  /// True initial state x0 = (x, y, theta) at time t0_s.
+  DubinsPlant(const Eigen::Vector3d& x0, DisturbanceSource disturbance, double t0_s = 0.0);
+
+  /// Schedules a command; false (and ignored) if its start is before the plant's time, or it is
+  /// not finite, or horizon <= 0. Supersedes scheduled commands that start at or after it.
+  bool submit(const PlantCommand& command);
+
+  /// Integrates the true state up to t_s >= time(). If `observer` is set it is called at every
+  /// multiple of grid_s > 0 inside the interval and at every control/disturbance switch, so a
+  /// test sees the continuous-time trajectory on a fine grid.
+  void advance_to(double t_s, const Observer& observer = {}, double grid_s = 1e-3);
+
+  const Eigen::Vector3d& state() const noexcept { return state_; }
+  double time() const noexcept { return time_; }
+  /// The command in force at time(), if any (none: braked).
+  std::optional<PlantCommand> command_in_force() const;
+  /// The disturbance source (e.g. to install an adversary).
+  DisturbanceSource& disturbance() noexcept { return disturbance_; }
+
+ private:
+  /// Index in schedule_ of the command in force at t, or -1.
+  int in_force_at(double t) const;
+  /// The next time after t at which the control changes (a start or an expiry), or +inf.
+  double next_control_event(double t) const;
+  void drop_finished();
+
+  Eigen::Vector3d state_;
+  double time_;
+  DisturbanceSource disturbance_;
+  Disturbance current_{};
+  double next_switch_;
+  std::vector<PlantCommand> schedule_;  // sorted by start
+};
+
+}  // namespace vtt::plant

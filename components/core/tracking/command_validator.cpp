@@ -1,0 +1,86 @@
+#include "core/tracking/command_validator.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vtt::tracking {
+
+namespace {
+
+const ValidatorSettings& checked(const ValidatorSettings& s) {
+  if (!(s.speed_disturbance >= 0.0) || !(s.turn_disturbance >= 0.0) ||
+      !std::isfinite(s.speed_disturbance) || !std::isfinite(s.turn_disturbance)) {
+    std::ostringstream os;
+    os << "validator: disturbance bounds must be finite and >= 0, got speed " << s.speed_disturbance
+       << " turn " << s.turn_disturbance;
+    throw std::invalid_argument(os.str());
+  }
+  if (s.cover.max_pieces < 1) {
+    throw std::invalid_argument("validator: cover.max_pieces must be >= 1, got " +
+                                std::to_string(s.cover.max_pieces));
+  }
+  return s;
+}
+
+StateBox to_state(const IVector& v) {
+  StateBox b;
+  b << v(0), v(1), v(2);
+  return b;
+}
+
+}  // namespace
+
+IntegratorSettings ValidatorSettings::default_integrator_settings() {
+  IntegratorSettings s;
+  s.taylor_order = 5;
+  s.tm_order = 2;
+  s.fixed_step = 0.02;
+  s.min_step = 1e-4;
+  s.max_steps = 1000;
+  return s;
+}
+
+CommandValidator::CommandValidator(const ValidatorSettings& settings)
+    : settings_(checked(settings)), integrator_(car_, settings.integrator), x0_(3) {}
+
+void CommandValidator::check(const StateBox& start, double t0_s, const Segment& segment,
+                             std::span<const TubeBox> window, SegmentCheck& out) {
+  out.ok = false;
+  out.steps.clear();
+  out.reason.clear();
+  const double t1 = t0_s + segment.duration_s;
+  if (segment.braked || segment.duration_s == 0.0) {
+    // A braked car holds its pose exactly: the start box is the enclosure over the segment.
+    out.steps.push_back({Interval(t0_s, t1), start});
+    out.end = start;
+    if (!covered_by(start, window, settings_.cover)) {
+      out.reason = "braked pose not inside the tube";
+      return;
+    }
+    out.ok = true;
+    return;
+  }
+  x0_ << start(0), start(1), start(2);
+  const IVector p = DubinsCar::parameter_box(segment.v, segment.u, settings_.speed_disturbance,
+                                             settings_.turn_disturbance);
+  integrator_.integrate(x0_, p, t0_s, t1, scratch_);
+  if (!scratch_.ok()) {
+    out.reason = std::string("integration failed: ") + scratch_.failure;
+    return;
+  }
+  for (const IntegrationStep& s : scratch_.steps) {
+    const StateBox b = to_state(s.over_step);
+    out.steps.push_back({s.time, b});
+    if (!covered_by(b, window, settings_.cover)) {
+      std::ostringstream os;
+      os << "step [" << s.time.lower() << ", " << s.time.upper() << "] s leaves the tube";
+      out.reason = os.str();
+      return;
+    }
+  }
+  out.end = to_state(scratch_.final_box());
+  out.ok = true;
+}
+
+}  // namespace vtt::tracking
