@@ -14,10 +14,10 @@ namespace vtt::msg {
 template <class T>
 struct MessageTraits;
 
-#define VTT_MESSAGE_TRAITS(Type, pkg)                                        \
-  template <>                                                               \
-  struct MessageTraits<Type> {                                              \
-    static constexpr std::string_view kRosName = #pkg "/msg/" #Type;        \
+#define VTT_MESSAGE_TRAITS(Type, pkg)                                            \
+  template <>                                                                    \
+  struct MessageTraits<Type> {                                                   \
+    static constexpr std::string_view kRosName = #pkg "/msg/" #Type;             \
     static constexpr std::string_view kDdsName = #pkg "::msg::dds_::" #Type "_"; \
   }
 

@@ -1,0 +1,79 @@
+// geometry_msgs: plain <-> Fast DDS generated classes.
+#include "dds/fastdds/types/convert.hpp"
+
+namespace vtt::dds::fastdds::detail {
+
+using namespace geometry_msgs::msg::dds_;  // the generated wire types
+
+void to_wire(const msg::Point& in, Point_& out) {
+  out.x(in.x);
+  out.y(in.y);
+  out.z(in.z);
+}
+void from_wire(const Point_& in, msg::Point& out) {
+  out.x = in.x();
+  out.y = in.y();
+  out.z = in.z();
+}
+
+void to_wire(const msg::Vector3& in, Vector3_& out) {
+  out.x(in.x);
+  out.y(in.y);
+  out.z(in.z);
+}
+void from_wire(const Vector3_& in, msg::Vector3& out) {
+  out.x = in.x();
+  out.y = in.y();
+  out.z = in.z();
+}
+
+void to_wire(const msg::Quaternion& in, Quaternion_& out) {
+  out.x(in.x);
+  out.y(in.y);
+  out.z(in.z);
+  out.w(in.w);
+}
+void from_wire(const Quaternion_& in, msg::Quaternion& out) {
+  out.x = in.x();
+  out.y = in.y();
+  out.z = in.z();
+  out.w = in.w();
+}
+
+void to_wire(const msg::Pose& in, Pose_& out) {
+  to_wire(in.position, out.position());
+  to_wire(in.orientation, out.orientation());
+}
+void from_wire(const Pose_& in, msg::Pose& out) {
+  from_wire(in.position(), out.position);
+  from_wire(in.orientation(), out.orientation);
+}
+
+void to_wire(const msg::PoseStamped& in, PoseStamped_& out) {
+  to_wire(in.header, out.header());
+  to_wire(in.pose, out.pose());
+}
+void from_wire(const PoseStamped_& in, msg::PoseStamped& out) {
+  from_wire(in.header(), out.header);
+  from_wire(in.pose(), out.pose);
+}
+
+void to_wire(const msg::Twist& in, Twist_& out) {
+  to_wire(in.linear, out.linear());
+  to_wire(in.angular, out.angular());
+}
+void from_wire(const Twist_& in, msg::Twist& out) {
+  from_wire(in.linear(), out.linear);
+  from_wire(in.angular(), out.angular);
+}
+
+void to_wire(const msg::TwistStamped& in, TwistStamped_& out) {
+  to_wire(in.header, out.header());
+  to_wire(in.twist, out.twist());
+}
+void from_wire(const TwistStamped_& in, msg::TwistStamped& out) {
+  from_wire(in.header(), out.header);
+  from_wire(in.twist(), out.twist);
+}
+
+}  // namespace vtt::dds::fastdds::detail

@@ -1,0 +1,19 @@
+#pragma once
+/// Size limits that validate() enforces on received vtt messages. They are far above what the
+/// planner and tracker produce and exist to reject corrupt or hostile samples before they reach
+/// the method (a tube with 10^9 boxes is an error, not a plan).
+#include <cstddef>
+#include <cstdint>
+
+namespace vtt::msg {
+
+/// Most boxes a Tube may carry.
+inline constexpr std::size_t kMaxTubeBoxes = 1'000'000;
+/// Most obstacles a Tube may carry.
+inline constexpr std::size_t kMaxTubeObstacles = 100'000;
+/// Most steps in a Command's validated enclosure.
+inline constexpr std::size_t kMaxCommandEnclosureSteps = 100'000;
+/// Nanosecond fields of Time and Duration must be below this (ROS 2 normalised form).
+inline constexpr std::uint32_t kNanosecondsPerSecond = 1'000'000'000;
+
+}  // namespace vtt::msg

@@ -1,0 +1,235 @@
+// Edge validation of received vtt messages (see traits.hpp): every number the method will use
+// is checked for NaN/inf, every interval for lower <= upper, every size against limits.hpp.
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "dds/messages/limits.hpp"
+#include "dds/messages/traits.hpp"
+
+namespace vtt::msg {
+namespace {
+
+using Problem = std::optional<std::string>;
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+std::string indexed(std::string_view field, std::size_t i) {
+  return std::string(field) + "[" + std::to_string(i) + "]";
+}
+
+Problem check_finite(const std::string& field, double v) {
+  if (std::isfinite(v)) {
+    return std::nullopt;
+  }
+  return field + ": " + show(v) + " is not a finite number";
+}
+
+/// `unbounded_ok`: the bounds may be infinite (never NaN), e.g. a goal heading of [-inf, inf].
+Problem check_interval(const std::string& field, const Interval& i, bool unbounded_ok = false) {
+  if (std::isnan(i.lower) || std::isnan(i.upper)) {
+    return field + ": NaN bound [" + show(i.lower) + ", " + show(i.upper) + "]";
+  }
+  if (!unbounded_ok && (std::isinf(i.lower) || std::isinf(i.upper))) {
+    return field + ": infinite bound [" + show(i.lower) + ", " + show(i.upper) + "]";
+  }
+  if (i.lower > i.upper) {
+    return field + ": lower " + show(i.lower) + " > upper " + show(i.upper);
+  }
+  return std::nullopt;
+}
+
+Problem check_box(const std::string& field, const StateBox& b, bool theta_unbounded_ok = false) {
+  if (auto p = check_interval(field + ".x", b.x)) {
+    return p;
+  }
+  if (auto p = check_interval(field + ".y", b.y)) {
+    return p;
+  }
+  return check_interval(field + ".theta", b.theta, theta_unbounded_ok);
+}
+
+Problem check_box(const std::string& field, const PlanarBox& b) {
+  if (auto p = check_interval(field + ".x", b.x)) {
+    return p;
+  }
+  return check_interval(field + ".y", b.y);
+}
+
+Problem check_box(const std::string& field, const FlatOutputBox& b) {
+  for (const auto& [name, i] : {std::pair{".z1", &b.z1}, std::pair{".z2", &b.z2},
+                                std::pair{".dz1", &b.dz1}, std::pair{".dz2", &b.dz2}}) {
+    if (auto p = check_interval(field + name, *i)) {
+      return p;
+    }
+  }
+  return std::nullopt;
+}
+
+Problem check_nanosec(const std::string& field, std::uint32_t nanosec) {
+  if (nanosec < kNanosecondsPerSecond) {
+    return std::nullopt;
+  }
+  return field + ".nanosec: " + std::to_string(nanosec) + " is not below 10^9";
+}
+
+Problem check_size(const std::string& field, std::size_t size, std::size_t min, std::size_t max) {
+  if (size < min || size > max) {
+    return field + ": " + std::to_string(size) + " elements, expected " + std::to_string(min) +
+           " to " + std::to_string(max);
+  }
+  return std::nullopt;
+}
+
+/// Exactly whether t >= d (seconds), with no rounding error: a Duration of 0.5 s must be
+/// covered by an enclosure ending at 0.5. Precondition: d.sec >= 0, d.nanosec < 10^9, t finite.
+bool reaches(double t, const Duration& d) {
+  const double sec = d.sec;
+  if (t >= sec + 1) {
+    return true;
+  }
+  if (t < sec) {
+    return false;
+  }
+  // sec <= t < sec + 1: t - sec is exact (Sterbenz for sec >= 1, trivially for sec = 0), and
+  // fma gives the exact error of r * 1e9, so r * 1e9 = p + e exactly.
+  const double r = t - sec;
+  const double p = r * 1e9;
+  const double e = std::fma(r, 1e9, -p);
+  const double ns = d.nanosec;
+  return p > ns || (p == ns && e >= 0);
+}
+
+/// Time intervals of consecutive elements must be ordered and leave no gap: each starts no later
+/// than the previous one ends, and not before the previous one starts.
+template <class Element>
+Problem check_time_chain(std::string_view field, const std::vector<Element>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const Interval& prev = v[i - 1].time;
+    const Interval& cur = v[i].time;
+    if (cur.lower < prev.lower || cur.lower > prev.upper) {
+      return indexed(field, i) + ".time: [" + show(cur.lower) + ", " + show(cur.upper) +
+             "] does not follow " + indexed(field, i - 1) + ".time [" + show(prev.lower) + ", " +
+             show(prev.upper) + "] without a gap";
+    }
+  }
+  return std::nullopt;
+}
+
+Problem check_tube_box(std::size_t i, const TubeBox& b) {
+  if (auto p = check_interval(indexed("boxes", i) + ".time", b.time)) {
+    return p;
+  }
+  if (auto p = check_box(indexed("boxes", i) + ".state", b.state)) {
+    return p;
+  }
+  return check_box(indexed("boxes", i) + ".flat", b.flat);
+}
+
+}  // namespace
+
+std::optional<std::string> validate(const Tube& m) {
+  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+    return p;
+  }
+  if (auto p = check_box("workspace", m.workspace)) {
+    return p;
+  }
+  if (auto p = check_size("obstacles", m.obstacles.size(), 0, kMaxTubeObstacles)) {
+    return p;
+  }
+  for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
+    if (auto p = check_box(indexed("obstacles", i), m.obstacles[i])) {
+      return p;
+    }
+  }
+  if (auto p = check_box("initial", m.initial)) {
+    return p;
+  }
+  if (auto p = check_box("goal", m.goal, /*theta_unbounded_ok=*/true)) {
+    return p;
+  }
+  if (auto p = check_size("boxes", m.boxes.size(), 1, kMaxTubeBoxes)) {
+    return p;
+  }
+  for (std::size_t i = 0; i < m.boxes.size(); ++i) {
+    if (auto p = check_tube_box(i, m.boxes[i])) {
+      return p;
+    }
+  }
+  return check_time_chain("boxes", m.boxes);
+}
+
+std::optional<std::string> validate(const StateEnclosure& m) {
+  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+    return p;
+  }
+  return check_box("box", m.box);
+}
+
+std::optional<std::string> validate(const Command& m) {
+  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+    return p;
+  }
+  if (auto p = check_finite("v", m.v)) {
+    return p;
+  }
+  if (auto p = check_finite("u", m.u)) {
+    return p;
+  }
+  if (auto p = check_nanosec("start", m.start.nanosec)) {
+    return p;
+  }
+  if (auto p = check_nanosec("horizon", m.horizon.nanosec)) {
+    return p;
+  }
+  if (m.horizon.sec < 0 || (m.horizon.sec == 0 && m.horizon.nanosec == 0)) {
+    return "horizon: " + std::to_string(m.horizon.sec) + " s " + std::to_string(m.horizon.nanosec) +
+           " ns is not positive";
+  }
+  if (auto p = check_size("enclosure", m.enclosure.size(), 1, kMaxCommandEnclosureSteps)) {
+    return p;
+  }
+  for (std::size_t i = 0; i < m.enclosure.size(); ++i) {
+    if (auto p = check_interval(indexed("enclosure", i) + ".time", m.enclosure[i].time)) {
+      return p;
+    }
+    if (auto p = check_box(indexed("enclosure", i) + ".box", m.enclosure[i].box)) {
+      return p;
+    }
+  }
+  if (auto p = check_time_chain("enclosure", m.enclosure)) {
+    return p;
+  }
+  // The enclosure justifies the command only if it covers the whole window [0, horizon].
+  const Interval covered{m.enclosure.front().time.lower, m.enclosure.back().time.upper};
+  if (covered.lower > 0 || !reaches(covered.upper, m.horizon)) {
+    return "enclosure: covers [" + show(covered.lower) + ", " + show(covered.upper) +
+           "] s, not the whole horizon [0, " + std::to_string(m.horizon.sec) + " s " +
+           std::to_string(m.horizon.nanosec) + " ns]";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> validate(const StateStamped& m) {
+  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+    return p;
+  }
+  if (auto p = check_finite("x", m.x)) {
+    return p;
+  }
+  if (auto p = check_finite("y", m.y)) {
+    return p;
+  }
+  return check_finite("theta", m.theta);
+}
+
+}  // namespace vtt::msg
