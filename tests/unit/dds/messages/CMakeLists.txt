@@ -27,3 +27,16 @@ vtt_add_test(cyclonedds_serdata_test
   LIBS vtt::dds_cyclonedds_types
   LABELS unit dds
   TIMEOUT 60)
+
+# .msg <-> wire IDL: Debian's rosidl translates every .msg (vtt_msgs' and the upstream copies in
+# idl/ros2_reference) and the script compares member by member with idl/<pkg>/msg/<T>.idl.
+set(_vtt_check_msg_idl /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/idl/check_msg_idl.py
+    --idl-root ${PROJECT_SOURCE_DIR}/idl)
+add_test(NAME msg_idl_conformance
+  COMMAND ${_vtt_check_msg_idl} --out ${CMAKE_CURRENT_BINARY_DIR}/rosidl ${VTT_IDL_TYPES})
+# The comparison itself must be able to fail: deliberate differences are detected.
+add_test(NAME msg_idl_conformance_self_test
+  COMMAND ${_vtt_check_msg_idl} --out ${CMAKE_CURRENT_BINARY_DIR}/rosidl_self_test --self-test
+          geometry_msgs/msg/Pose rmw_dds_common/msg/Gid)
+set_tests_properties(msg_idl_conformance msg_idl_conformance_self_test PROPERTIES
+  LABELS unit TIMEOUT 120)
