@@ -1,1 +1,2 @@
 # tests for tests/integration
+add_subdirectory(launch)

@@ -1,0 +1,17 @@
+# vtt_launch with real processes: a fake node that prints, exits, crashes and ignores signals.
+vtt_add_executable(vtt_fake_node SOURCES fake_node.cpp)
+
+add_library(vtt_launch_test_support STATIC launcher_process.cpp)
+target_link_libraries(vtt_launch_test_support PRIVATE vtt::warnings)
+target_compile_definitions(vtt_launch_test_support PUBLIC
+  VTT_LAUNCH_EXE="$<TARGET_FILE:vtt_launch>"
+  VTT_FAKE_NODE_DIR="$<TARGET_FILE_DIR:vtt_fake_node>")
+
+vtt_add_test(vtt_launch_run_test
+  SOURCES launch_run_test.cpp
+  LIBS vtt_launch_test_support LABELS integration TIMEOUT 120)
+vtt_add_test(vtt_launch_shutdown_test
+  SOURCES launch_shutdown_test.cpp
+  LIBS vtt_launch_test_support LABELS integration TIMEOUT 180)
+add_dependencies(vtt_launch_run_test vtt_launch vtt_fake_node)
+add_dependencies(vtt_launch_shutdown_test vtt_launch vtt_fake_node)
