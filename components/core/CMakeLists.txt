@@ -17,4 +17,6 @@ vtt_add_library(core
   PUBLIC_LIBS Eigen3::Eigen)
 # tracking/ and plant/: own libraries vtt::tracking and vtt::plant on top of vtt::core
 add_subdirectory(tracking)
+# planning/: own library vtt::planning on top of vtt::core
+add_subdirectory(planning)
 add_subdirectory(plant)

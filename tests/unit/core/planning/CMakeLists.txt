@@ -1,0 +1,9 @@
+vtt_add_test(planning_unit_test
+  SOURCES
+    box_rrt_test.cpp
+    dubins_inclusion_propagator_test.cpp
+    tube_check_test.cpp
+    validity_checker_test.cpp
+  LIBS vtt::planning
+  LABELS unit
+  TIMEOUT 120)
