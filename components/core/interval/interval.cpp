@@ -158,7 +158,14 @@ Interval pow(const Interval& x, int n) noexcept {
   // Through long long so that n = INT_MIN negates without overflow.
   const long long wide = n;
   if (wide > 0) return pow_positive(x, static_cast<unsigned long long>(wide));
-  return Interval(1.0) / pow_positive(x, static_cast<unsigned long long>(-wide));
+  const auto m = static_cast<unsigned long long>(-wide);
+  // Both 1 / x^m and (1 / x)^m enclose the range; the first is tighter in general (one
+  // rounding of 1 / x amplified m times is avoided) but divides by an overflowed bound when x^m
+  // leaves the double range, where the second keeps tiny results tiny. With 0 in x only the
+  // first keeps the even-power lower bound 1 / mag^m.
+  const Interval direct = Interval(1.0) / pow_positive(x, m);
+  if (x.contains(0.0)) return direct;
+  return intersect(direct, pow_positive(Interval(1.0) / x, m));
 }
 
 std::ostream& operator<<(std::ostream& os, const Interval& x) {

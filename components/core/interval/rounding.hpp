@@ -90,16 +90,20 @@ inline bool product_is_exact(double a, double b, double p) noexcept {
 
 /// Products in the interval sense: 0 * anything = 0 (also 0 * inf, which is a limit of
 /// products of reals with one factor zero). Exact products (small integers, powers of two,
-/// short significands) are kept; others move one double outward.
+/// short significands) are kept; others move one double outward, except that an underflow
+/// to a zero of the right sign (IEEE-754 keeps the sign of an underflowed product) already
+/// bounds the product on that side.
 inline double mul_down(double a, double b) noexcept {
   if (a == 0.0 || b == 0.0) return 0.0;
   const double p = a * b;
-  return product_is_exact(a, b, p) ? p : next_down(p);
+  if (product_is_exact(a, b, p)) return p;
+  return p == 0.0 && !std::signbit(p) ? 0.0 : next_down(p);  // +0: a positive underflow
 }
 inline double mul_up(double a, double b) noexcept {
   if (a == 0.0 || b == 0.0) return 0.0;
   const double p = a * b;
-  return product_is_exact(a, b, p) ? p : next_up(p);
+  if (product_is_exact(a, b, p)) return p;
+  return p == 0.0 && std::signbit(p) ? 0.0 : next_up(p);  // -0: a negative underflow
 }
 
 /// True when q = fl(a / b) is the exact quotient: q * b is then computed exactly (same test as
@@ -114,12 +118,14 @@ inline bool quotient_is_exact(double a, double b, double q) noexcept {
 inline double div_down(double a, double b) noexcept {
   if (a == 0.0 || (std::isinf(b) && std::isfinite(a))) return 0.0;
   const double q = a / b;
-  return quotient_is_exact(a, b, q) ? q : next_down(q);
+  if (quotient_is_exact(a, b, q)) return q;
+  return q == 0.0 && !std::signbit(q) ? 0.0 : next_down(q);  // +0: a positive underflow
 }
 inline double div_up(double a, double b) noexcept {
   if (a == 0.0 || (std::isinf(b) && std::isfinite(a))) return 0.0;
   const double q = a / b;
-  return quotient_is_exact(a, b, q) ? q : next_up(q);
+  if (quotient_is_exact(a, b, q)) return q;
+  return q == 0.0 && std::signbit(q) ? 0.0 : next_up(q);  // -0: a negative underflow
 }
 
 /// Square roots of x >= 0 (callers clamp negative parts away). Exact roots (r * r == x with a
