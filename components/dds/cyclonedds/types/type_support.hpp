@@ -13,6 +13,9 @@
 
 // The generated C structs (defined in <gen>/cyclonedds/<pkg>/msg/<T>.h, included by
 // "dds/cyclonedds/types/wire.hpp").
+// idlc joins the scopes with "_" (pkg_msg_dds__T_): the "__" makes them reserved names in C++,
+// but they are not ours to choose.
+// NOLINTBEGIN(bugprone-reserved-identifier)
 struct geometry_msgs_msg_dds__PoseStamped_;
 struct geometry_msgs_msg_dds__Twist_;
 struct geometry_msgs_msg_dds__TwistStamped_;
@@ -24,6 +27,7 @@ struct vtt_msgs_msg_dds__Tube_;
 struct vtt_msgs_msg_dds__StateEnclosure_;
 struct vtt_msgs_msg_dds__Command_;
 struct vtt_msgs_msg_dds__StateStamped_;
+// NOLINTEND(bugprone-reserved-identifier)
 
 namespace vtt::dds::cyclonedds {
 
