@@ -7,3 +7,9 @@ vtt_add_test(planning_unit_test
   LIBS vtt::planning
   LABELS unit
   TIMEOUT 120)
+
+vtt_add_test(planning_validation_test
+  SOURCES reference_validation_test.cpp success_rate_test.cpp
+  LIBS vtt::planning
+  LABELS unit
+  TIMEOUT 300)

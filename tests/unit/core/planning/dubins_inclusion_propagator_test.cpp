@@ -101,6 +101,19 @@ TEST(DubinsInclusionPropagator, MonteCarloNeverEscapes) {
   EXPECT_EQ(total, 0) << "escapes over " << runs << " runs";
 }
 
+TEST(DubinsInclusionPropagator, MonteCarloCatchesAnUnderestimatedDisturbance) {
+  // The same harness against an enclosure that ignores the disturbance must find escapes:
+  // the zero above is a measurement, not a harness that cannot fail.
+  const DubinsInclusionPropagator blind({0.0, 0.0});
+  std::mt19937_64 rng(3);
+  int total = 0;
+  for (int r = 0; r < 200; ++r) {
+    total += escapes_for(blind, box_around(4, 5, 0.7, 0.01, 0.01, 0.005), {1.0, 0.5}, 0.25, 4, rng,
+                         true);
+  }
+  EXPECT_GT(total, 0);
+}
+
 TEST(DubinsInclusionPropagator, OverStepContainsStartAndEnd) {
   const DubinsInclusionPropagator prop({0.02, 0.02});
   const StateBox start = box_around(1, 1, 1.5, 0.25, 0.25, 0.15);

@@ -1,0 +1,166 @@
+// Issue 4, "must show": for 20 seeds on the reference scenario every tube is checked with an
+// interval test written here independently of the planner's checker (boxes obstacle-free and in
+// the workspace, ordered, overlapping, start covered, end in goal); and Monte Carlo runs from the
+// certified start boxes under the planner's own controls and random time-varying disturbances
+// (exact Dubins flow, long double) never leave the tube where the planner claims an open-loop
+// guarantee: every edge from its start box, and the chained prefix from the initial box.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "core/model/dubins_car.hpp"
+#include "core/planning/box_rrt.hpp"
+#include "reference_scenario.hpp"
+
+namespace vtt::planning {
+namespace {
+
+using Vec3L = Eigen::Matrix<long double, 3, 1>;
+
+constexpr double kSwitchPeriod = 0.005;  // the plant's disturbance switching period
+
+// Independent of BoxWorldValidityChecker on purpose: plain bound comparisons.
+bool proved_free(const StateBox& b, const Scenario& s) {
+  const Interval x = b(0), y = b(1);
+  if (!(x.lower() >= s.workspace(0).lower() && x.upper() <= s.workspace(0).upper())) return false;
+  if (!(y.lower() >= s.workspace(1).lower() && y.upper() <= s.workspace(1).upper())) return false;
+  for (const PlanarBox& o : s.obstacles) {
+    const bool separated = x.upper() < o(0).lower() || o(0).upper() < x.lower() ||
+                           y.upper() < o(1).lower() || o(1).upper() < y.lower();
+    if (!separated) return false;
+  }
+  return true;
+}
+
+int independent_violations(const PlanResult& r, const Scenario& s) {
+  int bad = 0;
+  const std::vector<TubeBox>& boxes = r.tube.boxes;
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    if (!proved_free(boxes[k].state, s)) ++bad;
+    if (k > 0 && (boxes[k].time.lower() != boxes[k - 1].time.upper() ||
+                  is_empty(intersect(boxes[k].state, boxes[k - 1].state)))) {
+      ++bad;
+    }
+  }
+  if (!subset_of(s.initial, boxes.front().state) || boxes.front().time.lower() != 0) ++bad;
+  const StateBox& last = boxes.back().state;
+  if (!last(0).subset_of(s.goal(0)) || !last(1).subset_of(s.goal(1))) ++bad;
+  return bad;
+}
+
+bool inside(const StateBox& b, const Vec3L& x) {
+  for (int i = 0; i < 3; ++i) {
+    if (!(b(i).lower() <= x(i) && x(i) <= b(i).upper())) return false;
+  }
+  return true;
+}
+
+struct MonteCarlo {
+  std::mt19937_64 rng;
+  double dv, du;
+  long long checks = 0, escapes = 0;
+
+  double unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
+  double draw(double bound, bool bang) {
+    return bang ? (unit() < 0.5 ? -bound : bound) : bound * (2 * unit() - 1);
+  }
+  Vec3L sample(const StateBox& b) {
+    Vec3L x;
+    for (int i = 0; i < 3; ++i) x(i) = b(i).lower() + unit() * b(i).width();
+    return x;
+  }
+  // Runs edge e from x (at the edge's start); checks every switching instant and midpoints
+  // against the box of the step they fall in. `next_claimed`: the planner claims the end state
+  // is also in the following box (the terminal box, or the next edge when it is chained).
+  void run_edge(const PlanEdge& e, const std::vector<TubeBox>& boxes, Vec3L& x, bool bang,
+                bool next_claimed) {
+    const int per_step = static_cast<int>(std::lround(e.step_s / kSwitchPeriod));
+    for (int k = 0; k < e.box_count; ++k) {
+      const StateBox& box = boxes[e.first_box + k].state;
+      for (int j = 0; j < per_step; ++j) {
+        const long double v = e.command.v * (1.0L + draw(dv, bang));
+        const long double u = e.command.u + draw(du, bang);
+        const Vec3L half = DubinsCar::flow<long double>(x, v, u, kSwitchPeriod / 2.0L);
+        x = DubinsCar::flow<long double>(x, v, u, kSwitchPeriod);
+        checks += 2;
+        escapes += !inside(box, half) + !inside(box, x);
+      }
+    }
+    if (!next_claimed) return;
+    ++checks;
+    escapes += !inside(boxes[e.first_box + e.box_count].state, x);
+  }
+};
+
+Scenario with_seed(std::uint64_t seed) {
+  Scenario s = test::reference_scenario();
+  s.planner.seed = seed;
+  return s;
+}
+
+TEST(ReferenceValidation, TwentySeedsProvedAndMonteCarloClean) {
+  MonteCarlo mc{std::mt19937_64(7), 0.02, 0.02};
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Scenario s = with_seed(seed);
+    BoxRrt planner = make_box_rrt(s);
+    const PlanResult r = planner.solve(make_termination(s.planner));
+    ASSERT_EQ(r.status, PlannerStatus::kSolved) << "seed " << seed << ": " << r.message;
+    ++solved;
+    EXPECT_EQ(independent_violations(r, s), 0) << "seed " << seed;
+    for (std::size_t i = 0; i < r.edges.size(); ++i) {  // each edge from its start box
+      const bool next = i + 1 == r.edges.size() || r.edges[i + 1].chained;
+      for (int run = 0; run < 20; ++run) {
+        Vec3L x = mc.sample(r.edges[i].start_box);
+        mc.run_edge(r.edges[i], r.tube.boxes, x, run % 2 == 0, next);
+      }
+    }
+    for (int run = 0; run < 20; ++run) {  // chained certificate from the initial box
+      Vec3L x = mc.sample(s.initial);
+      for (std::size_t i = 0; i < r.edges.size() && r.edges[i].chained; ++i) {
+        const bool next = i + 1 == r.edges.size() || r.edges[i + 1].chained;
+        mc.run_edge(r.edges[i], r.tube.boxes, x, run % 2 == 1, next);
+      }
+    }
+  }
+  EXPECT_EQ(solved, 20);
+  EXPECT_EQ(mc.escapes, 0) << "escapes in " << mc.checks << " checks";
+  EXPECT_GT(mc.checks, 100000);
+  std::printf("20 seeds: %lld Monte Carlo containment checks, %lld escapes\n", mc.checks,
+              mc.escapes);
+}
+
+TEST(ReferenceValidation, OpenLoopTubesHoldEndToEnd) {
+  // kOpenLoop: every edge chains, so runs from the initial box under the recorded controls must
+  // stay in the tube from start to goal. The open-loop boxes grow with the path (about 0.3 m per
+  // metre here), so the goal is 3 m ahead, along the first obstacle, instead of the far corner.
+  MonteCarlo mc{std::mt19937_64(11), 0.02, 0.02};
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Scenario s = with_seed(seed);
+    s.planner.mode = NodeBoxMode::kOpenLoop;
+    s.goal = test::state({0.0, 2.4}, {3.5, 6.0}, Interval::entire());
+    s.planner.max_iterations = 5000;
+    BoxRrt planner = make_box_rrt(s);
+    const PlanResult r = planner.solve(make_termination(s.planner));
+    if (r.status != PlannerStatus::kSolved) continue;
+    ++solved;
+    EXPECT_EQ(independent_violations(r, s), 0) << "seed " << seed;
+    for (int run = 0; run < 50; ++run) {
+      Vec3L x = mc.sample(s.initial);
+      for (const PlanEdge& e : r.edges) {
+        ASSERT_TRUE(e.chained);
+        mc.run_edge(e, r.tube.boxes, x, run % 2 == 0, true);
+      }
+    }
+  }
+  std::printf("open loop, short goal: %d of 20 seeds solved, %lld checks, %lld escapes\n", solved,
+              mc.checks, mc.escapes);
+  EXPECT_GE(solved, 15);
+  EXPECT_EQ(mc.escapes, 0);
+}
+
+}  // namespace
+}  // namespace vtt::planning
