@@ -25,12 +25,9 @@ std::string unknown_key_message(const std::string& key,
 
 }  // namespace
 
-ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file,
+ConfigNode::ConfigNode(const YAML::Node& node, std::shared_ptr<const std::string> file,
                        std::string key_path, YAML::Mark key_mark)
-    : node_(std::move(node)),
-      file_(std::move(file)),
-      key_path_(std::move(key_path)),
-      key_mark_(key_mark) {}
+    : node_(node), file_(std::move(file)), key_path_(std::move(key_path)), key_mark_(key_mark) {}
 
 SourceLocation ConfigNode::location() const {
   YAML::Mark mark = key_mark_;
@@ -69,15 +66,16 @@ bool ConfigNode::is_plain_scalar() const {
   return node_.IsScalar() && tag != "!" && tag != "tag:yaml.org,2002:str";
 }
 
-ConfigNode ConfigNode::child(YAML::Node node, std::string_view key, YAML::Mark key_mark) const {
+ConfigNode ConfigNode::child(const YAML::Node& node, std::string_view key,
+                             YAML::Mark key_mark) const {
   std::string path = key_path_;
   if (!path.empty()) path += '.';
   path += key;
-  return ConfigNode(std::move(node), file_, std::move(path), key_mark);
+  return ConfigNode(node, file_, std::move(path), key_mark);
 }
 
-ConfigNode ConfigNode::element(YAML::Node node, std::size_t index) const {
-  return ConfigNode(std::move(node), file_, key_path_ + '[' + std::to_string(index) + ']');
+ConfigNode ConfigNode::element(const YAML::Node& node, std::size_t index) const {
+  return ConfigNode(node, file_, key_path_ + '[' + std::to_string(index) + ']');
 }
 
 void ConfigNode::require_map(std::string_view what) const {

@@ -34,7 +34,7 @@ class ConfigNode {
   /// Wraps `node`, read from `file`, reached by `key_path` (empty for the document root).
   /// `key_mark` is where its key is: errors about a null value (`key:`) are reported there,
   /// since yaml-cpp places an empty value at the start of the next token.
-  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string key_path,
+  ConfigNode(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string key_path,
              YAML::Mark key_mark = YAML::Mark::null_mark());
 
   bool is_map() const { return node_.IsMap(); }
@@ -144,8 +144,8 @@ class ConfigNode {
     return static_cast<T>(value);
   }
 
-  ConfigNode child(YAML::Node node, std::string_view key, YAML::Mark key_mark) const;
-  ConfigNode element(YAML::Node node, std::size_t index) const;
+  ConfigNode child(const YAML::Node& node, std::string_view key, YAML::Mark key_mark) const;
+  ConfigNode element(const YAML::Node& node, std::size_t index) const;
   void require_map(std::string_view what) const;
 
   YAML::Node node_;

@@ -49,7 +49,7 @@ std::string NodeIdentity::fully_qualified_name() const {
 }
 
 std::string NodeIdentity::resolve_topic(std::string_view name) const {
-  const std::string expanded = expand_topic_name(name, name_, namespace_);
+  std::string expanded = expand_topic_name(name, name_, namespace_);
   for (const ExpandedRemap& remap : remaps_) {
     if (remap.from == expanded) return remap.to;
   }

@@ -15,7 +15,9 @@ void flatten(const ConfigNode& map, const std::string& prefix, bool wildcard,
              std::vector<Parameter>& out, int depth) {
   if (depth > kMaxNesting) map.fail("parameters nested too deeply");
   for (const auto& [key, value] : map.entries()) {
-    const std::string name = prefix.empty() ? key : prefix + '.' + key;
+    std::string name = prefix;
+    if (!name.empty()) name += '.';
+    name += key;
     if (value.is_map()) {
       flatten(value, name, wildcard, out, depth + 1);
     } else {
@@ -42,8 +44,15 @@ void collect_blocks(const ConfigNode& map, const std::string& node_path,
     if (key.empty() || key.front() != '/') path += '/';
     path += key;
     if (!value.is_map()) {
-      value.fail("expected \"ros__parameters:\" under node name \"" + path + "\", got " +
-                 value.describe());
+      if (node_path.empty()) {
+        value.fail("expected \"ros__parameters:\" under node name \"" + path + "\", got " +
+                   value.describe());
+      }
+      std::string problem = '"' + key;
+      problem += "\" of node \"";
+      problem += node_path;
+      problem += "\" is not under \"ros__parameters:\"";
+      value.fail(problem);
     }
     collect_blocks(value, path, out, depth + 1);
   }

@@ -152,12 +152,10 @@ RosArguments parse_ros_arguments(const std::vector<std::string>& argv) {
   bool in_ros = false;
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& argument = argv[i];
-    if (i == 0) {
-      out.program_args.push_back(argument);  // the program name is never a ROS argument
-    } else if (argument == "--ros-args") {
+    if (i > 0 && argument == "--ros-args") {
       in_ros = true;
-    } else if (!in_ros) {
-      out.program_args.push_back(argument);
+    } else if (i == 0 || !in_ros) {
+      out.program_args.push_back(argument);  // argv[0] is never a ROS argument
     } else if (argument == "--") {
       in_ros = false;
     } else {

@@ -19,13 +19,17 @@ SourceLocation location_of(const std::string& file, const YAML::Mark& mark) {
   return where;
 }
 
+std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + '.' + key;
+}
+
 // Rejects duplicate keys, which yaml-cpp accepts (lookups then see only the first). Iterative, so
 // a deeply nested document cannot overflow the stack here.
 void check_document(const YAML::Node& root, const std::string& file) {
-  std::vector<YAML::Node> pending{root};
+  std::vector<std::pair<YAML::Node, std::string>> pending{{root, ""}};
   std::size_t visited = 0;
   while (!pending.empty()) {
-    const YAML::Node node = pending.back();
+    const auto [node, path] = pending.back();
     pending.pop_back();
     if (++visited > kMaxNodes) {
       throw ConfigError(SourceLocation{file, 0, 0}, "",
@@ -33,23 +37,22 @@ void check_document(const YAML::Node& root, const std::string& file) {
                             " nodes counting alias expansions");
     }
     if (node.IsSequence()) {
-      for (const YAML::Node& item : node) pending.push_back(item);
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        pending.emplace_back(node[i], path + '[' + std::to_string(i) + ']');
+      }
     } else if (node.IsMap()) {
-      std::vector<std::pair<std::string, YAML::Mark>> seen;
+      std::vector<std::pair<std::string, int>> seen;  // key, 1-based line
       for (auto it = node.begin(); it != node.end(); ++it) {
-        if (it->first.IsScalar()) {
-          const std::string& key = it->first.Scalar();
-          for (const auto& [other, mark] : seen) {
-            if (other == key) {
-              throw ConfigError(location_of(file, it->first.Mark()), key,
-                                "duplicate key \"" + key + "\" (first defined at line " +
-                                    std::to_string(mark.line + 1) + ")");
-            }
+        const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+        for (const auto& [other, line] : seen) {
+          if (other == key && it->first.IsScalar()) {
+            throw ConfigError(location_of(file, it->first.Mark()), child_path(path, key),
+                              "duplicate key \"" + key + "\" (first defined at line " +
+                                  std::to_string(line) + ")");
           }
-          seen.emplace_back(key, it->first.Mark());
         }
-        pending.push_back(it->first);
-        pending.push_back(it->second);
+        seen.emplace_back(key, it->first.Mark().line + 1);
+        pending.emplace_back(it->second, child_path(path, key));
       }
     }
   }

@@ -4,3 +4,15 @@ vtt_add_test(vtt_config_node_test
   LIBS vtt::config
   LABELS unit
   TIMEOUT 60)
+
+vtt_add_test(vtt_config_parameter_test
+  SOURCES parameter_file_test.cpp
+  LIBS vtt::config
+  LABELS unit
+  TIMEOUT 60)
+
+vtt_add_test(vtt_config_ros_arguments_test
+  SOURCES ros_arguments_test.cpp
+  LIBS vtt::config
+  LABELS unit
+  TIMEOUT 60)

@@ -152,7 +152,7 @@ TEST_F(ConfigNodeTest, NonFiniteNumbersNeedPermission) {
 }
 
 TEST_F(ConfigNodeTest, DuplicateKeysAreRejected) {
-  expect_config_error([&] { (void)load("a: 1\nb:\n  c: 1\n  c: 2\n"); }, file_, 4, 3, "c",
+  expect_config_error([&] { (void)load("a: 1\nb:\n  c: 1\n  c: 2\n"); }, file_, 4, 3, "b.c",
                       "duplicate key \"c\" (first defined at line 3)");
 }
 
