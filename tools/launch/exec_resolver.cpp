@@ -50,8 +50,8 @@ std::string find_build_root(const fs::path& exe_dir) {
 
 }  // namespace
 
-ExecResolver::ExecResolver(std::vector<std::string> first_dirs, const std::string& self_exe,
-                           std::string path_env) {
+ExecResolver::ExecResolver(const std::vector<std::string>& first_dirs, const std::string& self_exe,
+                           const std::string& path_env) {
   for (const std::string& d : first_dirs) {
     for (const std::string& part : split_colon_list(d)) {
       dirs_before_tree_.push_back(part);

@@ -15,8 +15,8 @@ class ExecResolver {
  public:
   /// `first_dirs`: searched first, in order. `self_exe`: absolute path of the running launcher
   /// (empty: no self folder, no build tree). `path_env`: the value of $PATH.
-  ExecResolver(std::vector<std::string> first_dirs, const std::string& self_exe,
-               std::string path_env);
+  ExecResolver(const std::vector<std::string>& first_dirs, const std::string& self_exe,
+               const std::string& path_env);
 
   /// Absolute path of an executable file. A name containing '/' is taken as a path (relative
   /// to the working directory). Throws LaunchError naming every place searched.

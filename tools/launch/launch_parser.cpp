@@ -340,11 +340,13 @@ void LaunchParser::check_overrides_used() const {
     if (declared_args_.count(name) == 0) {
       std::string known;
       for (const auto& [d, w] : declared_args_) {
-        known += (known.empty() ? "" : ", ") + d;
+        known.append(known.empty() ? "" : ", ").append(d);
       }
-      throw LaunchError(file_ + ": launch argument '" + name + ":=" + value +
-                        "' given on the command line is not declared (declared: " +
-                        (known.empty() ? "none" : known) + ")");
+      std::string msg = file_;
+      msg.append(": launch argument '").append(name).append(":=").append(value);
+      msg.append("' given on the command line is not declared (declared: ");
+      msg.append(known.empty() ? "none" : known).append(")");
+      throw LaunchError(msg);
     }
   }
 }
@@ -373,13 +375,17 @@ void LaunchParser::check_keys(const YAML::Node& n, const std::string& entry,
     std::string list;
     for (const char* a : allowed) {
       ok = ok || key == a;
-      list += (list.empty() ? "" : ", ") + std::string(a);
+      list.append(list.empty() ? "" : ", ").append(a);
     }
     if (!ok) {
-      fail(it->first, "unknown key '" + key + "' in '" + entry + "' (allowed: " + list + ")");
+      std::string msg = "unknown key '";
+      msg.append(key).append("' in '").append(entry).append("' (allowed: ").append(list);
+      fail(it->first, msg + ")");
     }
     if (!seen.insert(key).second) {
-      fail(it->first, "key '" + key + "' given twice in '" + entry + "'");
+      std::string msg = "key '";
+      msg.append(key).append("' given twice in '").append(entry);
+      fail(it->first, msg + "'");
     }
   }
 }

@@ -25,7 +25,7 @@ class LineBuffer {
   /// Bytes waiting for their '\n'.
   [[nodiscard]] size_t pending() const { return partial_.size(); }
 
-  static constexpr size_t kDefaultMaxLine = 64 * 1024;
+  static constexpr size_t kDefaultMaxLine = size_t{64} * 1024;
 
  private:
   size_t max_line_;

@@ -107,7 +107,7 @@ std::string Substitutor::evaluate(const std::string& expression) const {
     if (it == packages_.end()) {
       std::string known;
       for (const auto& [name, dir] : packages_) {
-        known += (known.empty() ? "" : ", ") + name + " -> " + dir;
+        known.append(known.empty() ? "" : ", ").append(name).append(" -> ").append(dir);
       }
       throw LaunchError("$(find-pkg-share " + words[1] + "): unknown package (known: " + known +
                         ")");

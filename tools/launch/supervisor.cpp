@@ -19,7 +19,7 @@ namespace vtt::launch {
 
 namespace {
 
-constexpr size_t kReadChunk = 64 * 1024;
+constexpr size_t kReadChunk = size_t{64} * 1024;
 constexpr int kMaxReadsPerWakeup = 16;  // fairness between chatty and quiet children
 constexpr std::chrono::seconds kSigkillRepeat{1};
 
