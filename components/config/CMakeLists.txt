@@ -11,6 +11,7 @@ vtt_add_library(config
     parameter_value.cpp
     ros_arguments.cpp
     ros_names.cpp
+    run_main.cpp
     scalar_text.cpp
     spelling.cpp
     yaml_loader.cpp

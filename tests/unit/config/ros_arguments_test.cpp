@@ -9,6 +9,7 @@
 #include "config/node_identity.hpp"
 #include "config/node_parameters.hpp"
 #include "config/ros_names.hpp"
+#include "config/run_main.hpp"
 #include "temp_dir.hpp"
 
 namespace vtt::config {
@@ -219,6 +220,25 @@ TEST(NodeParameters, FilesThenOverridesForThisNodeOnly) {
   const RosArguments missing =
       parse_ros_arguments(Args{"x", "--ros-args", "--params-file", file + ".nope"});
   EXPECT_THROW((void)load_node_parameters(missing, NodeIdentity("x", "/", missing)), ConfigError);
+}
+
+TEST(RunMain, TurnsBadInputIntoAMessageAndExitCode) {
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_main("vtt_planner", [] { return 0; }), 0);
+  EXPECT_EQ(run_main("vtt_planner",
+                     [] {
+                       (void)parse_ros_arguments(Args{"p", "--ros-args", "-p"});
+                       return 0;
+                     }),
+            kExitConfigError);
+  EXPECT_EQ(run_main("vtt_planner", []() -> int { throw std::logic_error("bug"); }), kExitFailure);
+  const std::string text = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(text.find("vtt_planner: a.yaml:3:4: x: expected a number\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("vtt_planner: argument 2 \"-p\": missing value (try --help)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("vtt_planner: error: bug\n"), std::string::npos) << text;
 }
 
 }  // namespace
