@@ -15,3 +15,10 @@ vtt_add_test(vtt_launch_shutdown_test
   LIBS vtt_launch_test_support LABELS integration TIMEOUT 180)
 add_dependencies(vtt_launch_run_test vtt_launch vtt_fake_node)
 add_dependencies(vtt_launch_shutdown_test vtt_launch vtt_fake_node)
+
+# Shared-memory clean-up after a Fast DDS node is SIGKILLed (needs fastdds-tools at run time).
+vtt_add_executable(vtt_fake_fastdds_node SOURCES fake_fastdds_node.cpp LIBS fastrtps)
+vtt_add_test(vtt_launch_fastdds_shm_test
+  SOURCES launch_fastdds_shm_test.cpp
+  LIBS vtt_launch_test_support LABELS integration dds TIMEOUT 120)
+add_dependencies(vtt_launch_fastdds_shm_test vtt_launch vtt_fake_fastdds_node)
