@@ -226,6 +226,11 @@ TEST(RunMain, TurnsBadInputIntoAMessageAndExitCode) {
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(run_main("vtt_planner", [] { return 0; }), 0);
   EXPECT_EQ(run_main("vtt_planner",
+                     []() -> int {
+                       throw ConfigError(SourceLocation{"a.yaml", 3, 4}, "x", "expected a number");
+                     }),
+            kExitConfigError);
+  EXPECT_EQ(run_main("vtt_planner",
                      [] {
                        (void)parse_ros_arguments(Args{"p", "--ros-args", "-p"});
                        return 0;
