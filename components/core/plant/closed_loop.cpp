@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "core/plant/dubins_plant.hpp"
 
@@ -55,6 +56,21 @@ double tube_margin(const Tube& tube, const Eigen::Vector3d& x, tracking::CoverDi
   return all;
 }
 
+std::string summary(const ClosedLoopResult& r) {
+  std::ostringstream os;
+  os << "arrived " << r.arrived << " in_goal " << r.final_state_in_goal << " t " << r.arrival_time_s
+     << " cycles " << r.cycles << " exits " << r.exits << "/" << r.grid_points << " min_margin "
+     << r.min_margin << " at t " << r.min_margin_time_s << " x (" << r.min_margin_state.transpose()
+     << ") failures";
+  for (auto f : r.counters.validation_failures) os << ' ' << f;
+  os << " by_level";
+  for (auto c : r.counters.commands_by_level) os << ' ' << c;
+  os << " replans " << r.counters.replans << " spline_check_failures "
+     << r.counters.spline_check_failures << " prefix_failures " << r.counters.prefix_failures
+     << " lost " << r.counters.lost << " rejected " << r.rejected_commands;
+  return os.str();
+}
+
 ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube& tube,
                                  const StateBox& goal, const Eigen::Vector3d& x0,
                                  const ClosedLoopSettings& cs) {
@@ -69,10 +85,14 @@ ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube
   ClosedLoopResult r;
   r.min_margin = 1e300;
   std::size_t hint = 0;
-  const auto observe = [&](double /*t*/, const Eigen::Vector3d& x) {
+  const auto observe = [&](double t, const Eigen::Vector3d& x) {
     ++r.grid_points;
     const double m = tube_margin(tube, x, cs.check_dims, hint);
-    r.min_margin = std::min(r.min_margin, m);
+    if (m < r.min_margin) {
+      r.min_margin = m;
+      r.min_margin_time_s = t;
+      r.min_margin_state = x;
+    }
     if (m < 0.0) ++r.exits;
   };
   observe(0.0, x0);

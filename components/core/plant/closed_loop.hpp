@@ -9,6 +9,7 @@
 /// tracker computed): a grid point outside every tube box is an exit.
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/plant/disturbance_source.hpp"
@@ -37,11 +38,16 @@ struct ClosedLoopResult {
   std::uint64_t grid_points = 0;
   std::uint64_t exits = 0;              ///< grid points whose true state lies in no tube box
   std::uint64_t rejected_commands = 0;  ///< commands the plant refused (must be 0)
-  double min_margin = 0.0;  ///< smallest distance of the true state to the tube's boundary
+  double min_margin = 0.0;         ///< smallest distance of the true state to the tube's boundary
+  double min_margin_time_s = 0.0;  ///< when it occurred
+  Eigen::Vector3d min_margin_state = Eigen::Vector3d::Zero();  ///< and where
   Eigen::Vector3d final_state = Eigen::Vector3d::Zero();
   tracking::TrackerCounters counters;
   std::vector<double> cycle_us;  ///< per-cycle wall-clock time if time_cycles
 };
+
+/// One line with the outcome and the tracker's counters (for test logs and the benchmark).
+std::string summary(const ClosedLoopResult& r);
 
 /// Signed margin of x in the union of the tube boxes: the largest, over the boxes containing x,
 /// of the smallest distance to a face (metres for x, y; radians for theta when dims is kPose);

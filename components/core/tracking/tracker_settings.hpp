@@ -25,7 +25,7 @@ struct TrackerSettings {
   /// disturbance still acts (the model applies u = 0 + e), afterwards the plant is braked.
   double stop_horizon_s = 0.04;
   /// Boxes before the robot's box and after the spline's target that the validation may use.
-  std::size_t check_behind = 2;
+  std::size_t check_behind = 8;
   std::size_t check_ahead = 4;
   /// Re-plan the spline when the flat output is farther than this from the reference [m] (> 0),
   /// or when less than `replan_remaining_s` of the spline is left (>= 0).

@@ -45,20 +45,7 @@ void run_many(const PolylineTubeSpec& spec, DisturbanceMode mode, int runs, std:
     EXPECT_TRUE(r.arrived);
     EXPECT_TRUE(r.final_state_in_goal);
     EXPECT_EQ(r.rejected_commands, 0U);
-    std::printf(
-        "run %d: arrived %d t %.2f cycles %llu exits %llu margin %.4f fails %llu %llu %llu %llu "
-        "levels %llu %llu %llu %llu %llu replans %llu splinefail %llu\n",
-        i, r.arrived, r.arrival_time_s, (unsigned long long)r.cycles, (unsigned long long)r.exits,
-        r.min_margin, (unsigned long long)r.counters.validation_failures[0],
-        (unsigned long long)r.counters.validation_failures[1],
-        (unsigned long long)r.counters.validation_failures[2],
-        (unsigned long long)r.counters.validation_failures[3],
-        (unsigned long long)r.counters.commands_by_level[0],
-        (unsigned long long)r.counters.commands_by_level[1],
-        (unsigned long long)r.counters.commands_by_level[2],
-        (unsigned long long)r.counters.commands_by_level[3],
-        (unsigned long long)r.counters.commands_by_level[4], (unsigned long long)r.counters.replans,
-        (unsigned long long)r.counters.spline_check_failures);
+    std::printf("run %d: %s\n", i, summary(r).c_str());
   }
 }
 
