@@ -93,23 +93,111 @@ bool TaylorModel::is_zero() const {
   return std::all_of(c_.begin(), c_.end(), [](double v) { return v == 0.0; });
 }
 
-Interval TaylorModel::bound() const {
-  const MonomialBasis& b = *basis_;
-  Interval r = Interval(c_[0]) + rem_;
+namespace {
+
+constexpr int kLdbMaxVars = 16;
+constexpr int kLdbMaxOrder = 12;
+constexpr int kLdbIterations = 4;
+
+/// Range of the polynomial part over the sub-box `dom` of [-1, 1]^n, the linear part exactly,
+/// every other monomial by its exact range over the box (one occurrence of each variable).
+/// Returns the nonlinear part's range in `nonlinear`.
+Interval poly_range_on(const TaylorModel& t, const Interval* dom, Interval& nonlinear) {
+  const MonomialBasis& b = t.basis();
+  const int n = b.variables();
+  std::array<std::array<Interval, kLdbMaxOrder + 1>, kLdbMaxVars> pw;
+  for (int v = 0; v < n; ++v) {
+    pw[v][0] = Interval(1.0);
+    for (int k = 1; k <= b.order(); ++k) pw[v][k] = pow(dom[v], k);
+  }
+  Interval lin(t[0]);
+  for (int v = 0; v < n; ++v) {
+    const double a = t[MonomialBasis::linear(v)];
+    if (a != 0.0) lin += Interval(a) * dom[v];
+  }
+  nonlinear = Interval(0.0);
+  for (int m = 1 + n; m < t.size(); ++m) {
+    if (t[m] == 0.0) continue;
+    Interval mono(1.0);
+    const std::uint8_t* e = b.exponents(m);
+    for (int v = 0; v < n; ++v) {
+      if (e[v] > 0) mono *= pw[v][e[v]];
+    }
+    nonlinear += Interval(t[m]) * mono;
+  }
+  return lin + nonlinear;
+}
+
+/// One side (lower: side = -1, upper: side = +1) of the range of the polynomial part by the
+/// linear dominated bounder (Makino & Berz, Int. J. Pure Appl. Math. 2005): the linear part
+/// takes its extreme at the corner xi*_i = side * sign(a_i); with W the width of the nonlinear
+/// part's range over the current domain, any extremal point satisfies
+/// |a_i| |xi_i - xi*_i| <= W for every i (the linear part's excess over its extreme is a sum of
+/// such non-negative terms), so the domain shrinks towards the corner and the bound is
+/// re-evaluated on it. Every iterate is a valid bound; the best one is returned.
+double ldb_side(const TaylorModel& t, int side) {
+  const int n = t.basis().variables();
+  std::array<Interval, kLdbMaxVars> dom;
+  dom.fill(Interval(-1.0, 1.0));
+  double best = side < 0 ? -Interval::kInf : Interval::kInf;
+  for (int it = 0; it < kLdbIterations; ++it) {
+    Interval nonlinear;
+    const Interval r = poly_range_on(t, dom.data(), nonlinear);
+    best = side < 0 ? std::fmax(best, r.lower()) : std::fmin(best, r.upper());
+    const double w = nonlinear.width();
+    if (!(w < Interval::kInf)) break;
+    bool shrunk = false;
+    for (int v = 0; v < n; ++v) {
+      const double a = t[MonomialBasis::linear(v)];
+      if (a == 0.0) continue;
+      const double corner = (a > 0.0) == (side > 0) ? 1.0 : -1.0;
+      const double reach = (Interval(w) / Interval(std::fabs(a))).upper();
+      if (reach >= 2.0) continue;
+      // Directed rounding keeps the kept set a superset of the exact one.
+      const Interval keep = corner > 0 ? Interval(rounding::sub_down(1.0, reach), 1.0)
+                                       : Interval(-1.0, rounding::add_up(-1.0, reach));
+      const Interval next = intersect(dom[v], keep);
+      if (!next.is_empty() && next.width() < dom[v].width()) {
+        dom[v] = next;
+        shrunk = true;
+      }
+    }
+    if (!shrunk) break;
+  }
+  return best;
+}
+
+/// The former bound: constant, exact a xi + b xi^2 per variable, other monomials by range.
+Interval quadratic_aware_bound(const TaylorModel& t) {
+  const MonomialBasis& b = t.basis();
+  Interval r(t[0]);
   for (int v = 0; v < b.variables(); ++v) {
-    const double lin = c_[MonomialBasis::linear(v)];
+    const double lin = t[MonomialBasis::linear(v)];
     const int sq = b.square(v);
-    const double quad = sq >= 0 ? c_[sq] : 0.0;
+    const double quad = sq >= 0 ? t[sq] : 0.0;
     if (lin != 0.0 || quad != 0.0) r += quadratic_range(lin, quad);
   }
   const Interval unit(-1.0, 1.0);
   const Interval half_unit(0.0, 1.0);
-  for (int m = 1 + b.variables(); m < size(); ++m) {
-    if (c_[m] == 0.0 || b.is_square(m)) continue;
-    r += Interval(c_[m]) * (b.all_even(m) ? half_unit : unit);
+  for (int m = 1 + b.variables(); m < t.size(); ++m) {
+    if (t[m] == 0.0 || b.is_square(m)) continue;
+    r += Interval(t[m]) * (b.all_even(m) ? half_unit : unit);
   }
   return r;
 }
+
+}  // namespace
+
+Interval TaylorModel::bound() const {
+  const MonomialBasis& b = *basis_;
+  Interval r = quadratic_aware_bound(*this);
+  if (b.variables() > 0 && b.variables() <= kLdbMaxVars && b.order() <= kLdbMaxOrder) {
+    r = intersect(r, Interval(ldb_side(*this, -1), ldb_side(*this, +1)));
+  }
+  return r + rem_;
+}
+
+Interval TaylorModel::bound_fast() const { return quadratic_aware_bound(*this) + rem_; }
 
 Interval TaylorModel::bound_cheap() const { return poly_range_cheap(*this) + rem_; }
 
@@ -281,7 +369,7 @@ void tm_sin_cos(const TaylorModel& a, TaylorModel& s, TaylorModel& c,
   const double a0 = a[0];
   delta = a;
   delta[0] = 0.0;
-  const double r = delta.bound().mag();  // |a - a0| <= r over the domain
+  const double r = delta.bound_fast().mag();  // |a - a0| <= r over the domain
   const Interval s0 = sin(Interval(a0));
   const Interval c0 = cos(Interval(a0));
   s.set_constant(s0);
@@ -309,8 +397,8 @@ void tm_sin_cos(const TaylorModel& a, TaylorModel& s, TaylorModel& c,
   s.add_remainder(lagrange);
   c.add_remainder(lagrange);
   // sin, cos lie in [-1, 1]: if the model says less, the trivial enclosure is tighter.
-  if (s.bound().width() > 2.0) s.set_constant(Interval(-1.0, 1.0));
-  if (c.bound().width() > 2.0) c.set_constant(Interval(-1.0, 1.0));
+  if (s.bound_fast().width() > 2.0) s.set_constant(Interval(-1.0, 1.0));
+  if (c.bound_fast().width() > 2.0) c.set_constant(Interval(-1.0, 1.0));
 }
 
 }  // namespace vtt

@@ -47,10 +47,13 @@ class TaylorModel {
   /// True if all coefficients and the remainder are exactly 0.
   bool is_zero() const;
 
-  /// Enclosure of the range over [-1, 1]^n: constant, linear and pure quadratic terms of each
-  /// variable exactly (a xi + b xi^2), the other monomials by their interval range, plus the
-  /// remainder.
+  /// Tight enclosure of the range over [-1, 1]^n plus the remainder: the intersection of
+  /// bound_fast() with the linear dominated bounder (domain shrinking towards the extremal
+  /// corners of the linear part, Makino & Berz 2005). About 10 times the cost of bound_fast().
   Interval bound() const;
+  /// Enclosure of the range: constant, linear and pure quadratic terms of each variable exactly
+  /// (a xi + b xi^2), the other monomials by their interval range, plus the remainder.
+  Interval bound_fast() const;
   /// Cheaper, wider enclosure: c0 +- sum |c_m| + remainder.
   Interval bound_cheap() const;
   /// Enclosure of the value set at one point xi (size n, entries in [-1, 1]).

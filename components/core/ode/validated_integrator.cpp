@@ -94,6 +94,10 @@ ValidatedIntegrator::ValidatedIntegrator(const Model& model, IntegratorSettings 
 
 ValidatedIntegrator::~ValidatedIntegrator() = default;
 
+const std::vector<TaylorModel>& ValidatedIntegrator::last_taylor_models() const {
+  return ws_->x_tm;
+}
+
 IntegrationResult ValidatedIntegrator::integrate(const IVector& initial_box,
                                                  const IVector& param_box, double t0,
                                                  double t_end) {
@@ -236,7 +240,7 @@ void ValidatedIntegrator::enclose_over_step(const Interval& h, IVector& over_ste
     Interval y(0.0);
     for (int j = k; j >= 0; --j) {
       y = y * tau;
-      if (!tms.state_is_zero(i, j)) y += tms.state(i, j).bound();
+      if (!tms.state_is_zero(i, j)) y += tms.state(i, j).bound_fast();
     }
     y += ws_->remainder[i] * tau_power;
     over_step(i) = intersect(y, ws_->apriori[i]);

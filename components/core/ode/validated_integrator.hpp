@@ -5,7 +5,7 @@
 // Usage:
 //
 //   vtt::DubinsCar car;
-//   vtt::IntegratorSettings settings;            // defaults: adaptive steps, order 12, TM order 4
+//   vtt::IntegratorSettings settings;            // defaults: adaptive steps, order 12, TM order 3
 //   vtt::ValidatedIntegrator integrator(car, settings);   // records f once
 //   vtt::IVector x0(3), p(4);
 //   x0 << vtt::Interval(-0.1, 0.1), vtt::Interval(-0.1, 0.1), vtt::Interval(-0.05, 0.05);
@@ -47,7 +47,10 @@ struct IntegratorSettings {
   /// Order K of the Taylor series in time (1..40).
   int taylor_order = 12;
   /// Total degree of the Taylor models in the uncertain initial-state/parameter variables (1..8).
-  int tm_order = 4;
+  /// 3 is within 0.01 % of the exact hull on the Dubins benchmarks (BENCHMARKS.md); wide
+  /// parameter boxes with a strongly nonlinear dependence (e.g. e^(p t) with p t spread over
+  /// +-1) want 4 or 5, at about 2.5 times the cost per order step with 7 uncertain components.
+  int tm_order = 3;
   /// Adaptive mode: step h chosen so that the interval bound of the order-K Taylor term over the
   /// current box, |x_K| h^K, is about `tolerance` (absolute, state units). > 0.
   double tolerance = 1e-12;
@@ -93,6 +96,11 @@ class ValidatedIntegrator {
   /// Same, reusing the storage of `result` (cleared first).
   void integrate(const IVector& initial_box, const IVector& param_box, double t0, double t_end,
                  IntegrationResult& result);
+
+  /// The state at the last validated time of the last integrate() as Taylor models in the
+  /// normalised uncertain components (valid until the next call). For tighter set checks than
+  /// the boxes allow; their basis is owned by the integrator.
+  const std::vector<TaylorModel>& last_taylor_models() const;
 
  private:
   struct Workspace;

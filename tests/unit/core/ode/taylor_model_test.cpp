@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -96,6 +97,33 @@ TEST(TaylorModel, BoundIsExactForQuadraticsInOneVariable) {
   EXPECT_NEAR(r.lower(), 15.0 / 16.0, 1e-15);
   EXPECT_NEAR(r.upper(), 2.5, 1e-15);
   EXPECT_TRUE(r.contains(15.0 / 16.0) && r.contains(2.5));
+}
+
+TEST(TaylorModel, LinearDominatedBoundIsTightAndSound) {
+  // 3 + 0.5 x - 0.4 y - 0.02 x y + 0.01 x^2 y: extremes at corners (3.5 - 0.4 ... ), the cross
+  // terms would cost 2 * (0.02 + 0.01) with a term-by-term bound.
+  const MonomialBasis b(2, 3);
+  TaylorModel t(b);
+  t[0] = 3.0;
+  t[MonomialBasis::linear(0)] = 0.5;
+  t[MonomialBasis::linear(1)] = -0.4;
+  const int xy = b.product(MonomialBasis::linear(0), MonomialBasis::linear(1));
+  t[xy] = -0.02;
+  t[b.product(b.square(0), MonomialBasis::linear(1))] = 0.01;
+  double lo = 1e9, hi = -1e9;
+  for (int i = 0; i <= 400; ++i) {
+    for (int j = 0; j <= 400; ++j) {
+      const double x = -1 + i / 200.0, y = -1 + j / 200.0;
+      const double v = 3 + 0.5 * x - 0.4 * y - 0.02 * x * y + 0.01 * x * x * y;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  const Interval r = t.bound();
+  EXPECT_LE(r.lower(), lo);
+  EXPECT_GE(r.upper(), hi);
+  EXPECT_LT(r.width(), (hi - lo) * (1 + 1e-3));         // 4 shrinking iterations: within 0.1 %
+  EXPECT_GT(t.bound_fast().width(), r.width() + 0.05);  // the term-by-term bound is wider
 }
 
 TEST(TaylorModel, RemaindersPropagate) {

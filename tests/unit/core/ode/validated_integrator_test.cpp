@@ -57,7 +57,9 @@ IVector box1(const Interval& a) {
 
 TEST(ValidatedIntegrator, DecayEnclosesExactSolutionAndStepsAreConsecutive) {
   Decay model;
-  ValidatedIntegrator integrator(model);
+  IntegratorSettings settings;
+  settings.tm_order = 5;  // p * t spreads over +-0.8: the dependence on p needs a high order
+  ValidatedIntegrator integrator(model, settings);
   const IntegrationResult r =
       integrator.integrate(box1(Interval(0.9, 1.1)), box1(Interval(0.4, 0.6)), 0.5, 8.5);
   ASSERT_TRUE(r.ok()) << r.failure;
@@ -84,9 +86,10 @@ TEST(ValidatedIntegrator, DecayEnclosesExactSolutionAndStepsAreConsecutive) {
   }
   // Tightness: the exact hull at t = 8 is [0.9 e^-4.8, 1.1 e^-3.2]. The Taylor model keeps the
   // dependence on (x0, p); what is lost is the range bound of the cross terms x0 * p^k of a
-  // strongly nonlinear flow (e^(+-0.8)), about 16 %. A plain interval method loses far more.
+  // strongly nonlinear flow (e^(+-0.8)) and the truncation at order 5, about 10 % (order 3:
+  // about 100 %). A plain interval method loses far more.
   const double exact_width = 1.1 * std::exp(-3.2) - 0.9 * std::exp(-4.8);
-  EXPECT_LT(r.final_box()(0).width(), exact_width * 1.2);
+  EXPECT_LT(r.final_box()(0).width(), exact_width * 1.15);
 }
 
 TEST(ValidatedIntegrator, OscillatorHasNoWrappingEffect) {
