@@ -23,15 +23,24 @@ void write_all(int fd, std::string_view data) {
 
 OutputSink::OutputSink(std::string log_dir) : log_dir_(std::move(log_dir)) {}
 
-OutputSink::~OutputSink() = default;
+OutputSink::~OutputSink() { flush(); }
+
+void OutputSink::flush() {
+  write_all(STDOUT_FILENO, pending_out_);
+  pending_out_.clear();
+  write_all(STDERR_FILENO, pending_err_);
+  pending_err_.clear();
+}
 
 void OutputSink::child_line(const std::string& label, Stream stream, OutputMode mode,
                             std::string_view text) {
   if (mode == OutputMode::kScreen || mode == OutputMode::kBoth) {
-    std::string line;
-    line.reserve(label.size() + text.size() + 4);
-    line.append("[").append(label).append("] ").append(text).append("\n");
-    write_all(stream == Stream::kStdout ? STDOUT_FILENO : STDERR_FILENO, line);
+    constexpr size_t kBatch = size_t{64} * 1024;
+    std::string& pending = stream == Stream::kStdout ? pending_out_ : pending_err_;
+    pending.append("[").append(label).append("] ").append(text).append("\n");
+    if (pending.size() >= kBatch) {
+      flush();
+    }
   }
   if (mode == OutputMode::kLog || mode == OutputMode::kBoth) {
     const char* suffix = stream == Stream::kStdout ? "-stdout.log" : "-stderr.log";
@@ -55,6 +64,7 @@ void OutputSink::error(const std::string& who, const std::string& text) {
 }
 
 void OutputSink::message(const char* level, const std::string& who, const std::string& text) {
+  flush();
   const std::string line = std::string("[") + level + "] [" + who + "]: " + text + "\n";
   write_all(STDERR_FILENO, line);
   if (log_dir_ready_) {

@@ -15,8 +15,9 @@ namespace vtt::launch {
 /// Which stream of a child a line came from.
 enum class Stream { kStdout, kStderr };
 
-/// Writes whole lines. Each screen line is written with one write(2) call so that lines never
-/// tear even if something else writes to the same terminal.
+/// Writes whole lines. Screen lines are collected and written with one write(2) per flush() (or
+/// per 64 KiB), always ending at a line end, so lines never tear; launcher messages flush first
+/// so that the order of events is kept.
 class OutputSink {
  public:
   /// `log_dir` is created the first time a line must go to a file.
@@ -28,6 +29,8 @@ class OutputSink {
   /// A line of process `label` (e.g. "planner-1"): "[planner-1] text" on the launcher's stdout
   /// or stderr, and/or into "<log_dir>/planner-1-stdout.log" (or -stderr.log).
   void child_line(const std::string& label, Stream stream, OutputMode mode, std::string_view text);
+  /// Writes the screen lines collected so far.
+  void flush();
 
   /// A launcher message in ROS 2's form "[LEVEL] [who]: text" on stderr (and launch.log
   /// once the log folder exists).
@@ -41,6 +44,8 @@ class OutputSink {
   void message(const char* level, const std::string& who, const std::string& text);
   std::ofstream* log_file(const std::string& name);
 
+  std::string pending_out_;  ///< whole screen lines not yet written to stdout
+  std::string pending_err_;  ///< and to stderr
   std::string log_dir_;
   bool log_dir_ready_ = false;
   bool log_dir_failed_ = false;

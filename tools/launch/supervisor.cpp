@@ -171,6 +171,7 @@ void Supervisor::read_stream(Managed& node, Stream stream, bool until_drained) {
     const ssize_t n = ::read(fd.get(), chunk.data(), chunk.size());
     if (n > 0) {
       buf.feed(std::string_view(chunk.data(), static_cast<size_t>(n)), sink);
+      sink_.flush();
       continue;
     }
     if (n < 0 && errno == EINTR) {
@@ -178,6 +179,7 @@ void Supervisor::read_stream(Managed& node, Stream stream, bool until_drained) {
     }
     if (n == 0 || errno != EAGAIN) {
       buf.flush(sink);  // end of stream: a last line without '\n' still goes out whole
+      sink_.flush();
       fd.reset();
     }
     return;
