@@ -140,5 +140,22 @@ TEST_F(LaunchTest, SecondSigintEscalatesAtOnce) {
   EXPECT_NE(l->err().find("again during shutdown, escalating now"), std::string::npos);
 }
 
+// PR_SET_PDEATHSIG: even a SIGKILLed launcher leaves no running node behind.
+TEST_F(LaunchTest, NodesGetSigtermWhenTheLauncherIsKilled) {
+  const std::string pid_file = dir_.file("pid");
+  auto l = launch("launch:\n  - node: {exec: vtt_fake_node, name: n, args: \"--pid-file " +
+                  pid_file + "\"}\n");
+  ASSERT_TRUE(l->wait_for("[n-1] ready", 30));
+  const pid_t pid = read_pid(pid_file);
+  ASSERT_GT(pid, 0);
+  l->signal(SIGKILL);
+  EXPECT_EQ(l->wait(30), 128 + SIGKILL);
+  // The node is reparented to init, which reaps it once it has exited on SIGTERM.
+  for (int i = 0; i < 200 && process_exists(pid); ++i) {
+    ::usleep(50'000);
+  }
+  EXPECT_FALSE(process_exists(pid)) << "node " << pid << " outlived its launcher";
+}
+
 }  // namespace
 }  // namespace vtt::launch::testing
