@@ -8,6 +8,7 @@ vtt_add_library(core
     ode/expression_tape.cpp
     ode/integration_result.cpp
     ode/monomial_basis.cpp
+    ode/tape_jacobian.cpp
     ode/taylor_model.cpp
     ode/taylor_sweep.cpp
     ode/validated_integrator.cpp

@@ -10,21 +10,29 @@
 namespace vtt {
 
 struct ValidatedIntegrator::Workspace {
-  explicit Workspace(const ExpressionTape& tape) : tm_sweep(tape), iv_sweep(tape) {}
+  explicit Workspace(const ExpressionTape& tape) : tm_sweep(tape), iv_sweep(tape), jacobian(tape) {}
 
   TaylorSweep<TaylorModelPolicy> tm_sweep;
   TaylorSweep<IntervalPolicy> iv_sweep;
+  TapeJacobian jacobian;
   std::vector<std::unique_ptr<MonomialBasis>> bases;  // indexed by variable count
   const MonomialBasis* basis = nullptr;               // basis the TM workspace is prepared for
 
-  std::vector<TaylorModel> x_tm;     // state at t_k as Taylor models
-  std::vector<TaylorModel> p_tm;     // parameters as Taylor models
-  std::vector<TaylorModel> next_tm;  // state at t_{k+1}
-  std::vector<Interval> box;         // enclosure of the state at t_k
-  std::vector<Interval> params;      // parameter box
-  std::vector<Interval> apriori;     // a priori enclosure over the current step
-  std::vector<Interval> candidate;   // Picard iterate
-  std::vector<Interval> remainder;   // Lagrange remainder coefficient x_{K+1}(apriori)
+  std::vector<TaylorModel> x_tm;         // state at t_k as Taylor models
+  std::vector<TaylorModel> p_tm;         // parameters as Taylor models
+  std::vector<TaylorModel> next_tm;      // state at t_{k+1}
+  std::vector<Interval> box;             // enclosure of the state at t_k
+  std::vector<Interval> params;          // parameter box
+  std::vector<Interval> params_nominal;  // same, time-varying parameters at their midpoints
+  std::vector<char> time_varying;        // per parameter
+  bool any_time_varying = false;
+  std::vector<Interval> deviation;       // drift from the nominal solution over the step
+  std::vector<Interval> deviation_end;   // same, at the step end
+  std::vector<Interval> deviation_next;  // Picard iterate for the drift
+  std::vector<Interval> forcing;         // J_w (w - w_mid) over the step
+  std::vector<Interval> apriori;         // a priori enclosure over the current step
+  std::vector<Interval> candidate;       // Picard iterate
+  std::vector<Interval> remainder;       // Lagrange remainder coefficient x_{K+1}(apriori)
 };
 
 namespace {
@@ -87,6 +95,17 @@ ValidatedIntegrator::ValidatedIntegrator(const Model& model, IntegratorSettings 
   ws_->candidate.resize(n_);
   ws_->remainder.resize(n_);
   ws_->params.resize(m_);
+  ws_->params_nominal.resize(m_);
+  ws_->time_varying.assign(m_, 0);
+  for (int j : settings_.time_varying_parameters) {
+    require(j >= 0 && j < m_, "time_varying_parameters: index out of range", j);
+    require(ws_->time_varying[j] == 0, "time_varying_parameters: duplicate index", j);
+    ws_->time_varying[j] = 1;
+    ws_->any_time_varying = true;
+  }
+  for (auto* v : {&ws_->deviation, &ws_->deviation_end, &ws_->deviation_next, &ws_->forcing}) {
+    v->assign(n_, Interval(0.0));
+  }
   ws_->x_tm.resize(n_);
   ws_->next_tm.resize(n_);
   ws_->p_tm.resize(m_);
@@ -202,13 +221,57 @@ bool ValidatedIntegrator::a_priori_enclosure(double h) {
   return false;
 }
 
+bool ValidatedIntegrator::deviation_enclosure(const Interval& h) {
+  if (!ws_->any_time_varying) return true;  // deviations stay [0, 0]
+  const IntegratorSettings& s = settings_;
+  // delta = x - x_nominal from the same start point: delta(0) = 0 and
+  // delta' = f(x, p, w(t)) - f(x_nom, p, w_mid) = J_x(.) delta + J_w(.) (w(t) - w_mid) by the
+  // mean-value theorem, with both solutions in the a priori box (convex) and w in its box.
+  TapeJacobian& jac = ws_->jacobian;
+  jac.evaluate(ws_->apriori, ws_->params);
+  for (int i = 0; i < n_; ++i) {
+    Interval g(0.0);
+    for (int j = 0; j < m_; ++j) {
+      if (ws_->time_varying[j]) {
+        g += jac.derivative(i, n_ + j) * (ws_->params[j] - ws_->params_nominal[j]);
+      }
+    }
+    ws_->forcing[i] = g;
+  }
+  const Interval tau(0.0, h.upper());
+  for (int i = 0; i < n_; ++i) {
+    ws_->deviation[i] = inflate(tau * ws_->forcing[i], s.inflation_absolute, s.inflation_relative);
+  }
+  // Picard on the linear inclusion: if tau * G(Delta) is inside Delta, delta stays in it.
+  for (int it = 0; it < s.picard_iterations; ++it) {
+    bool inside = true;
+    for (int i = 0; i < n_; ++i) {
+      Interval g = ws_->forcing[i];
+      for (int j = 0; j < n_; ++j) g += jac.derivative(i, j) * ws_->deviation[j];
+      ws_->deviation_end[i] = h * g;  // delta(h) = integral of delta' over the step
+      ws_->deviation_next[i] = tau * g;
+      inside = inside && ws_->deviation_next[i].subset_of(ws_->deviation[i]) &&
+               ws_->deviation_next[i].is_bounded();
+    }
+    if (inside) {
+      std::swap(ws_->deviation, ws_->deviation_next);
+      return true;
+    }
+    for (int i = 0; i < n_; ++i) {
+      ws_->deviation[i] = inflate(hull(ws_->deviation[i], ws_->deviation_next[i]),
+                                  s.inflation_absolute, s.inflation_relative);
+    }
+  }
+  return false;
+}
+
 void ValidatedIntegrator::taylor_model_step(const Interval& h) {
   const int k = settings_.taylor_order;
   auto& tms = ws_->tm_sweep;
   tms.run(ws_->x_tm, ws_->p_tm, k);
   // Lagrange remainder: x(t_k + h) - sum_{j<=K} x_j h^j = x_{K+1}(zeta) h^{K+1}, zeta in the
   // step, and x_{K+1}(zeta) = f^[K+1](x(zeta)) with x(zeta) in the a priori enclosure.
-  ws_->iv_sweep.run(ws_->apriori, ws_->params, k + 1);
+  ws_->iv_sweep.run(ws_->apriori, ws_->params_nominal, k + 1);
   const Interval h_power = pow(h, k + 1);
   for (int i = 0; i < n_; ++i) {
     ws_->remainder[i] =
@@ -227,7 +290,7 @@ void ValidatedIntegrator::taylor_model_step(const Interval& h) {
         acc_zero = false;
       }
     }
-    acc.add_remainder(ws_->remainder[i] * h_power);
+    acc.add_remainder(ws_->remainder[i] * h_power + ws_->deviation_end[i]);
   }
 }
 
@@ -242,7 +305,7 @@ void ValidatedIntegrator::enclose_over_step(const Interval& h, IVector& over_ste
       y = y * tau;
       if (!tms.state_is_zero(i, j)) y += tms.state(i, j).bound_fast();
     }
-    y += ws_->remainder[i] * tau_power;
+    y += ws_->remainder[i] * tau_power + ws_->deviation[i];
     over_step(i) = intersect(y, ws_->apriori[i]);
   }
 }
@@ -280,7 +343,12 @@ void ValidatedIntegrator::integrate(const IVector& initial_box, const IVector& p
   result.start_time = t0;
   result.initial_box = initial_box;
   for (int i = 0; i < n_; ++i) ws_->box[i] = initial_box(i);
-  for (int j = 0; j < m_; ++j) ws_->params[j] = param_box(j);
+  IVector nominal = param_box;
+  for (int j = 0; j < m_; ++j) {
+    ws_->params[j] = param_box(j);
+    if (ws_->time_varying[j] && usable(param_box(j))) nominal(j) = Interval(param_box(j).mid());
+    ws_->params_nominal[j] = nominal(j);
+  }
   const bool all_usable = std::all_of(ws_->box.begin(), ws_->box.end(), usable) &&
                           std::all_of(ws_->params.begin(), ws_->params.end(), usable);
   if (!all_usable) {
@@ -289,7 +357,7 @@ void ValidatedIntegrator::integrate(const IVector& initial_box, const IVector& p
              box_string(ws_->params) + ")");
     return;
   }
-  setup_variables(initial_box, param_box);
+  setup_variables(initial_box, nominal);
 
   double t = t0;
   double h_previous = settings_.fixed_step > 0.0 ? settings_.fixed_step : settings_.max_step;
@@ -302,11 +370,12 @@ void ValidatedIntegrator::integrate(const IVector& initial_box, const IVector& p
     double h = choose_step(h_previous);
     double t_next = (t + h >= t_end || t_end - (t + h) < 0.01 * h) ? t_end : t + h;
     Interval hi = Interval(t_next) - Interval(t);
-    while (!(t_next > t) || !a_priori_enclosure(hi.upper())) {
+    while (!(t_next > t) || !a_priori_enclosure(hi.upper()) || !deviation_enclosure(hi)) {
       h = 0.5 * (t_next - t);
       if (!(h >= settings_.min_step) || !(t + h > t)) {
         fail(result, IntegrationStatus::kStepFailed, t, t_next - t,
-             "no a priori enclosure (Picard-Lindeloef test failed down to min_step = " +
+             "no a priori enclosure (Picard-Lindeloef test on the state or on its drift under "
+             "time-varying parameters failed down to min_step = " +
                  std::to_string(settings_.min_step) + ")");
         return;
       }

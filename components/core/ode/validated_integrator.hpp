@@ -36,6 +36,7 @@
 #include "core/ode/expression_tape.hpp"
 #include "core/ode/integration_result.hpp"
 #include "core/ode/monomial_basis.hpp"
+#include "core/ode/tape_jacobian.hpp"
 #include "core/ode/taylor_model.hpp"
 #include "core/ode/taylor_sweep.hpp"
 
@@ -71,6 +72,14 @@ struct IntegratorSettings {
   /// model variables, widest first; the others are carried as interval remainders (sound, less
   /// tight). Also capped so that the monomial basis fits MonomialBasis::kMaxSize.
   int max_tm_variables = 8;
+  /// Indices of parameters that may vary in time within their intervals (any measurable
+  /// function, e.g. actuation disturbances the plant redraws every few milliseconds) instead of
+  /// being constant over the integration. The Taylor model then follows the nominal solution
+  /// (these parameters at their midpoints) and every step adds a bound on the deviation of any
+  /// solution of the differential inclusion from it: delta' = J_x delta + J_w (w - w_mid), with
+  /// J over the a priori enclosure and the full parameter box, enclosed by a Picard iteration.
+  /// Empty: every parameter is constant (the default).
+  std::vector<int> time_varying_parameters;
 };
 
 class ValidatedIntegrator {
@@ -108,6 +117,7 @@ class ValidatedIntegrator {
   void setup_variables(const IVector& initial_box, const IVector& param_box);
   double choose_step(double h_previous);
   bool a_priori_enclosure(double h);
+  bool deviation_enclosure(const Interval& h);
   void taylor_model_step(const Interval& h);
   void enclose_over_step(const Interval& h, IVector& over_step) const;
   void fail(IntegrationResult& result, IntegrationStatus status, double t, double h,

@@ -11,3 +11,8 @@ vtt_add_test(integrator_soundness_test
   LIBS vtt::core
   LABELS unit
   TIMEOUT 600)
+vtt_add_test(integrator_inclusion_soundness_test
+  SOURCES integrator_inclusion_soundness_test.cpp
+  LIBS vtt::core
+  LABELS unit
+  TIMEOUT 600)
