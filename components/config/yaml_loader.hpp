@@ -20,6 +20,6 @@ ConfigNode load_yaml_file(const std::filesystem::path& path);
 ConfigNode parse_yaml_text(std::string_view text, std::string source_name);
 
 /// Upper bound on nodes visited when checking a document, aliases counted at each use.
-inline constexpr std::size_t kMaxNodes = 10'000'000;
+inline constexpr std::size_t kMaxNodes = 2'000'000;
 
 }  // namespace vtt::config
