@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace vtt {
 
@@ -82,7 +83,7 @@ std::string box_string(const std::vector<Interval>& b) {
 }  // namespace
 
 ValidatedIntegrator::ValidatedIntegrator(const Model& model, IntegratorSettings settings)
-    : settings_(settings),
+    : settings_(std::move(settings)),
       n_(model.state_dimension()),
       m_(model.parameter_dimension()),
       tape_(std::make_unique<ExpressionTape>(model.record_tape())),
