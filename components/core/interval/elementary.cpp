@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "core/interval/interval.hpp"
 
@@ -19,42 +20,48 @@ constexpr int kLibmUlps = 4;
 /// Beyond this magnitude the quadrant of x is not resolvable with a one-ulp enclosure of pi.
 constexpr double kTrigMaxArg = 0x1p50;
 constexpr double kHalfPiHi = 0.5 * Interval::kPiHi;
+constexpr double kInvPiLo = Interval::kInvPiLo;
+constexpr double kInvPiHi = Interval::kInvPiHi;
 
 double libm_down(double y) { return next_down_n(y, kLibmUlps); }
 double libm_up(double y) { return next_up_n(y, kLibmUlps); }
 
-// Lower and upper bounds of the real x / pi.
-double div_pi_down(double x) {
-  return rounding::div_down(x, x >= 0.0 ? Interval::kPiHi : Interval::kPiLo);
-}
-double div_pi_up(double x) {
-  return rounding::div_up(x, x >= 0.0 ? Interval::kPiLo : Interval::kPiHi);
-}
+// Lower and upper bounds of the real x / pi, as products with an enclosure of 1 / pi
+// (a multiplication is several times faster than a division).
+double div_pi_down(double x) { return rounding::mul_down(x, x >= 0.0 ? kInvPiLo : kInvPiHi); }
+double div_pi_up(double x) { return rounding::mul_up(x, x >= 0.0 ? kInvPiHi : kInvPiLo); }
 
 // Integers n that may satisfy a <= (n + shift) pi <= b, as [first, last] (first > last: none).
 // Sound: if a <= (n + shift) pi <= b then a / pi - shift <= n <= b / pi - shift, and the bounds
-// computed below are outward roundings of those reals.
+// computed below are outward roundings of those reals. |a|, |b| <= kTrigMaxArg keeps the
+// quotients far inside the int64 range, so the integer floor / ceil below are exact (and avoid
+// libm calls: baseline x86-64 has no rounding instruction).
 struct Candidates {
-  double first;
-  double last;
+  std::int64_t first;
+  std::int64_t last;
 };
-Candidates extremum_candidates(double a, double b, double shift) {
-  return {std::ceil(rounding::sub_down(div_pi_down(a), shift)),
-          std::floor(rounding::sub_up(div_pi_up(b), shift))};
+std::int64_t floor_int(double t) {
+  const auto i = static_cast<std::int64_t>(t);  // truncation toward zero
+  return i - static_cast<std::int64_t>(t < static_cast<double>(i));
 }
-
-bool is_odd(double n) { return std::fmod(n, 2.0) != 0.0; }
+std::int64_t ceil_int(double t) {
+  const auto i = static_cast<std::int64_t>(t);
+  return i + static_cast<std::int64_t>(t > static_cast<double>(i));
+}
+Candidates extremum_candidates(double a, double b, double shift) {
+  return {ceil_int(rounding::sub_down(div_pi_down(a), shift)),
+          floor_int(rounding::sub_up(div_pi_up(b), shift))};
+}
 
 // sin / cos over [a, b], given the candidate extrema (n even: +1, n odd: -1) and the endpoint
 // enclosures. Between consecutive extrema the function is monotone, so the range is the hull of
-// the endpoint values and the extrema inside.
+// the endpoint values and the extrema inside, clamped to [-1, 1].
 Interval trig_range(Candidates n, Interval fa, Interval fb) {
-  if (n.last - n.first >= 1.0) return {-1.0, 1.0};  // a maximum and a minimum inside
-  Interval r = hull(fa, fb);
-  if (n.first == n.last) {
-    r = is_odd(n.first) ? hull(r, Interval(-1.0)) : hull(r, Interval(1.0));
-  }
-  return intersect(r, Interval(-1.0, 1.0));
+  if (n.last - n.first >= 1) return {-1.0, 1.0};  // a maximum and a minimum inside
+  double lo = std::max(-1.0, std::min(fa.lower(), fb.lower()));
+  double hi = std::min(1.0, std::max(fa.upper(), fb.upper()));
+  if (n.first == n.last) ((n.first & 1) != 0 ? lo : hi) = (n.first & 1) != 0 ? -1.0 : 1.0;
+  return Interval::from_bounds_unchecked(lo, hi);
 }
 
 Interval sin_point(double x) {

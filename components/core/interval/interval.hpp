@@ -117,6 +117,9 @@ class Interval {
   /// Nearest double below pi (0x1.921fb54442d18p+1) and the next one above it.
   static constexpr double kPiLo = 0x1.921fb54442d18p+1;
   static constexpr double kPiHi = 0x1.921fb54442d19p+1;
+  /// 1 / pi = 0.318309886183790671537...: the nearest double (above it) and the one below.
+  static constexpr double kInvPiLo = 0x1.45f306dc9c882p-2;
+  static constexpr double kInvPiHi = 0x1.45f306dc9c883p-2;
 
  private:
   struct Raw {};

@@ -22,27 +22,37 @@ namespace vtt::rounding {
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Smallest double strictly greater than x (identity on +inf and NaN, -inf -> -DBL_MAX).
-/// Same as std::nextafter(x, +inf) but inlined bit arithmetic (nextafter is a libm call).
+/// Same as std::nextafter(x, +inf), but branch-free inlined bit arithmetic (nextafter is a
+/// libm call): bit patterns are monotone per sign, so stepping up is +1 on a non-negative
+/// pattern and -1 on a negative one. x + 0.0 turns -0 into +0 (round-to-nearest), so that the
+/// sign bit alone picks the direction and -0 steps to the smallest subnormal, like +0.
 inline double next_up(double x) noexcept {
-  if (!(x < kInf)) return x;                                       // +inf or NaN
-  if (x == 0.0) return std::numeric_limits<double>::denorm_min();  // +0 and -0
-  auto bits = std::bit_cast<std::uint64_t>(x);
-  bits = (x > 0.0) ? bits + 1 : bits - 1;  // bit patterns are monotone per sign
-  return std::bit_cast<double>(bits);
+  const auto bits = std::bit_cast<std::int64_t>(x + 0.0);
+  const std::int64_t step = (bits >> 63) | 1;  // -1 if negative, +1 otherwise
+  const double stepped = std::bit_cast<double>(bits + step);
+  return x < kInf ? stepped : x;  // +inf and NaN stay
 }
 
 /// Largest double strictly less than x (identity on -inf and NaN, +inf -> DBL_MAX).
 inline double next_down(double x) noexcept { return -next_up(-x); }
 
-/// x moved n doubles upward (n small: used to widen libm results by their error bound).
+/// x moved n >= 0 doubles upward, saturating at +inf (used to widen libm results by their
+/// error bound). Identity on +inf and NaN. Branch-free through the signed-magnitude integer
+/// key (bits for x >= 0, -|bits| for x < 0), strictly increasing over the doubles with -0 and
+/// +0 sharing the key 0, so n key steps are exactly n steps in value.
 inline double next_up_n(double x, int n) noexcept {
-  for (int i = 0; i < n; ++i) x = next_up(x);
-  return x;
+  constexpr std::int64_t kLow63 = std::numeric_limits<std::int64_t>::max();
+  constexpr std::int64_t kInfKey = 0x7ff0000000000000;
+  const auto bits = std::bit_cast<std::int64_t>(x);
+  const std::int64_t sign = bits >> 63;                            // 0 or -1
+  const std::int64_t key = (((bits & kLow63) ^ sign) - sign) + n;  // -|bits| when negative
+  const std::int64_t clamped = key < kInfKey ? key : kInfKey;
+  const std::int64_t key_sign = clamped >> 63;
+  const std::int64_t magnitude = (clamped ^ key_sign) - key_sign;
+  const double stepped = std::bit_cast<double>(magnitude | (key_sign & ~kLow63));
+  return x < kInf ? stepped : x;  // +inf and NaN stay
 }
-inline double next_down_n(double x, int n) noexcept {
-  for (int i = 0; i < n; ++i) x = next_down(x);
-  return x;
-}
+inline double next_down_n(double x, int n) noexcept { return -next_up_n(-x, n); }
 
 /// Exact error of s = fl(a + b) by Knuth's TwoSum. The error is exact whenever no intermediate
 /// overflows; an overflow makes it inf or NaN (infinities propagate through the remaining
@@ -69,23 +79,20 @@ inline double add_up(double a, double b) noexcept {
 inline double sub_down(double a, double b) noexcept { return add_down(a, -b); }
 inline double sub_up(double a, double b) noexcept { return add_up(a, -b); }
 
-/// Number of significant bits of x's significand (from its leading to its trailing 1 bit), for
-/// finite nonzero x, subnormals included. A product of significands with m and n significant
-/// bits has at most m + n bits, so it is exactly representable when m + n <= 53.
-inline int significant_bits(double x) noexcept {
-  const auto bits = std::bit_cast<std::uint64_t>(x);
-  const std::uint64_t exponent = (bits >> 52U) & 0x7ffU;
-  const std::uint64_t significand =
-      (bits & ((std::uint64_t{1} << 52U) - 1)) | (std::uint64_t{exponent != 0} << 52U);
-  return static_cast<int>(std::bit_width(significand)) - std::countr_zero(significand);
+/// Trailing zero bits of x's 53-bit significand (at most 52). For normal x the significand
+/// has 53 - tz significant bits; for subnormals fewer (the count is then conservative).
+inline int significand_trailing_zeros(double x) noexcept {
+  return std::countr_zero(std::bit_cast<std::uint64_t>(x) | (std::uint64_t{1} << 52U));
 }
 
-/// True when p = fl(a * b) is the exact product: a short enough pair of significands and a
-/// normal (not underflowed, not overflowed) result. Conservative: false never means exact.
+/// True when p = fl(a * b) is the exact product: the significands have at most 53 significant
+/// bits together (tz(a) + tz(b) >= 53), so their product is representable, and the result is
+/// normal (no underflow, no overflow). Conservative: false never means exact. Catches
+/// products by small integers, powers of two and other short significands.
 inline bool product_is_exact(double a, double b, double p) noexcept {
   const double m = std::fabs(p);
-  return m >= std::numeric_limits<double>::min() && m < kInf &&
-         significant_bits(a) + significant_bits(b) <= 53;
+  return significand_trailing_zeros(a) + significand_trailing_zeros(b) >= 53 &&
+         m >= std::numeric_limits<double>::min() && m < kInf;
 }
 
 /// Products in the interval sense: 0 * anything = 0 (also 0 * inf, which is a limit of

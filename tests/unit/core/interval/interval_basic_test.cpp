@@ -7,6 +7,7 @@
 
 #include "core/interval/box.hpp"
 #include "core/interval/interval.hpp"
+#include "core/interval/rounding.hpp"
 
 namespace vtt {
 namespace {
@@ -29,6 +30,53 @@ TEST(Interval, Construction) {
   EXPECT_FALSE(Interval::empty().is_bounded());
   EXPECT_EQ(Interval::empty(), Interval(3.0, 1.0));
   EXPECT_FALSE(Interval::empty() == Interval(0.0));
+}
+
+TEST(Rounding, NextUpDown) {
+  using rounding::next_down;
+  using rounding::next_down_n;
+  using rounding::next_up;
+  using rounding::next_up_n;
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double big = std::numeric_limits<double>::max();
+  for (const double x : {0.0, -0.0, tiny, -tiny, 1.0, -1.0, 1e-310, -1e-310, big, -big, 3.5}) {
+    EXPECT_EQ(next_up(x), std::nextafter(x, kInf)) << x;
+    EXPECT_EQ(next_down(x), std::nextafter(x, -kInf)) << x;
+    double up = x, down = x;
+    for (int i = 0; i < 4; ++i) {
+      up = std::nextafter(up, kInf);
+      down = std::nextafter(down, -kInf);
+    }
+    EXPECT_EQ(next_up_n(x, 4), up) << x;  // also across zero (std::nextafter skips -0)
+    EXPECT_EQ(next_down_n(x, 4), down) << x;
+  }
+  EXPECT_EQ(next_up(kInf), kInf);
+  EXPECT_EQ(next_up(-kInf), -big);
+  EXPECT_EQ(next_down(kInf), big);
+  EXPECT_EQ(next_up_n(big, 4), kInf);
+  EXPECT_EQ(next_down_n(-kInf, 4), -kInf);
+  EXPECT_TRUE(std::isnan(next_up(kNaN)));
+  EXPECT_TRUE(std::isnan(next_up_n(kNaN, 3)));
+}
+
+TEST(Rounding, ExactnessShortcuts) {
+  // Exact results keep their value, inexact ones move outward.
+  EXPECT_EQ(rounding::mul_down(3.0, 0.25), 0.75);
+  EXPECT_EQ(rounding::mul_up(-7.0, 1.0), -7.0);
+  EXPECT_LT(rounding::mul_down(0.1, 3.0), 0.1 * 3.0);
+  EXPECT_EQ(rounding::div_up(6.0, 3.0), 2.0);
+  EXPECT_GT(rounding::div_up(1.0, 3.0), 1.0 / 3.0);
+  EXPECT_EQ(rounding::sqrt_down(0.25), 0.5);
+  EXPECT_LT(rounding::sqrt_down(2.0), std::sqrt(2.0));
+  EXPECT_EQ(rounding::add_down(0.5, 0.25), 0.75);
+  EXPECT_LT(rounding::add_down(0.1, 0.2), 0.1 + 0.2);
+  // Underflow: the sign of the rounded zero bounds the product on one side.
+  EXPECT_EQ(rounding::mul_down(1e-200, 1e-200), 0.0);
+  EXPECT_GT(rounding::mul_up(1e-200, 1e-200), 0.0);
+  EXPECT_EQ(rounding::mul_up(-1e-200, 1e-200), 0.0);
+  EXPECT_LT(rounding::mul_down(-1e-200, 1e-200), 0.0);
+  // A subnormal operand never claims exactness for an underflowing product.
+  EXPECT_GT(rounding::mul_up(std::numeric_limits<double>::denorm_min(), 0.5), 0.0);
 }
 
 TEST(Interval, PiEnclosure) {

@@ -43,6 +43,26 @@ std::pair<long, long> multiples_inside(double a, double b, double shift) {
   return {first, mpfr_get_si(q.get(), MPFR_RNDN)};
 }
 
+TEST(TrigMpfr, PiConstantsBracketPi) {
+  Mp pi, inv;
+  mpfr_const_pi(pi.get(), MPFR_RNDN);
+  mpfr_ui_div(inv.get(), 1, pi.get(), MPFR_RNDN);
+  // pi and 1 / pi are irrational: the 256-bit values decide strict comparisons with doubles.
+  EXPECT_LT(mpfr_cmp_d(pi.get(), Interval::kPiHi), 0);
+  EXPECT_GT(mpfr_cmp_d(pi.get(), Interval::kPiLo), 0);
+  EXPECT_EQ(std::nextafter(Interval::kPiLo, 4.0), Interval::kPiHi);
+  EXPECT_LT(mpfr_cmp_d(inv.get(), Interval::kInvPiHi), 0);
+  EXPECT_GT(mpfr_cmp_d(inv.get(), Interval::kInvPiLo), 0);
+  EXPECT_EQ(std::nextafter(Interval::kInvPiLo, 1.0), Interval::kInvPiHi);
+  mpfr_div_2ui(pi.get(), pi.get(), 1, MPFR_RNDN);
+  EXPECT_TRUE(Interval::half_pi().lower() < Interval::half_pi().upper());
+  EXPECT_GT(mpfr_cmp_d(pi.get(), Interval::half_pi().lower()), 0);
+  EXPECT_LT(mpfr_cmp_d(pi.get(), Interval::half_pi().upper()), 0);
+  mpfr_mul_2ui(pi.get(), pi.get(), 2, MPFR_RNDN);
+  EXPECT_GT(mpfr_cmp_d(pi.get(), Interval::two_pi().lower()), 0);
+  EXPECT_LT(mpfr_cmp_d(pi.get(), Interval::two_pi().upper()), 0);
+}
+
 struct Trig {
   IntervalFn op;
   MpfrUnaryFn f;
