@@ -3,4 +3,14 @@ if(VTT_BUILD_BENCHMARKS)
   vtt_add_executable(vtt_bench_integrator
     SOURCES bench_integrator.cpp
     LIBS vtt::core)
+  # planner benchmark (issue 4): box-RRT vs OMPL's RRT (libompl-dev) on the same map
+  # Only libompl itself: OMPL_LIBRARIES also names boost .so links that only the -dev packages
+  # of boost serialization/filesystem provide, which the header-only use here does not need.
+  find_package(ompl REQUIRED)
+  find_library(VTT_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+  vtt_add_executable(vtt_bench_planner
+    SOURCES bench_planner.cpp ompl_baseline.cpp
+    LIBS vtt::scenario ${VTT_OMPL_LIBRARY})
+  target_include_directories(vtt_bench_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_compile_definitions(vtt_bench_planner PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
