@@ -1,0 +1,43 @@
+# vtt::ros2: what makes ROS 2 tools see vtt as ROS 2 nodes, without depending on ROS 2.
+#   message definitions  the .msg texts (embedded at build time), parsed specs, rosbag2 schemas
+#   type hashes          REP 2011 RIHS01 (type description JSON + SHA-256)
+#   CDR decoding         any known type from its .msg spec into a value tree (YAML, JSON)
+#   node graph           ros_discovery_info publishing for a node (vtt::ros2_graph)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto GLOBAL)
+
+# One entry per type of idl/CMakeLists.txt: vtt_msgs from idl/vtt_msgs/msg, the standard types
+# from the unmodified upstream copies in idl/ros2_reference.
+set(_vtt_msg_entries "")
+set(_vtt_msg_files "")
+foreach(type IN LISTS VTT_IDL_TYPES)
+  string(REPLACE "/" ";" parts "${type}")
+  list(GET parts 0 pkg)
+  list(GET parts 2 name)
+  if(pkg STREQUAL "vtt_msgs")
+    set(file "${VTT_IDL_ROOT}/vtt_msgs/msg/${name}.msg")
+  else()
+    set(file "${VTT_IDL_ROOT}/ros2_reference/${pkg}/msg/${name}.msg")
+  endif()
+  list(APPEND _vtt_msg_entries "${type}=${file}")
+  list(APPEND _vtt_msg_files "${file}")
+endforeach()
+list(LENGTH _vtt_msg_files _vtt_msg_count)
+set(_vtt_msg_cpp "${CMAKE_CURRENT_BINARY_DIR}/generated/message_definitions_data.cpp")
+string(REPLACE ";" "|" _vtt_msg_entries_arg "${_vtt_msg_entries}")  # "|": no list escaping
+add_custom_command(
+  OUTPUT "${_vtt_msg_cpp}"
+  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${_vtt_msg_cpp}" "-DENTRIES=${_vtt_msg_entries_arg}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_msg_definitions.cmake"
+  DEPENDS ${_vtt_msg_files} "${CMAKE_CURRENT_SOURCE_DIR}/embed_msg_definitions.cmake"
+  COMMENT "Embedding ${_vtt_msg_count} .msg definitions"
+  VERBATIM)
+
+vtt_add_library(ros2
+  SOURCES
+    "${_vtt_msg_cpp}"
+    message_definitions.cpp
+    msg_spec.cpp
+    type_registry.cpp
+    sha256.cpp
+    type_hash.cpp
+  PRIVATE_LIBS OpenSSL::Crypto)
