@@ -21,38 +21,32 @@ vtt_add_library(dds_transport
     transport/topic_name.cpp
     transport/type_name_check.cpp
     transport/vendor.cpp
-  PUBLIC_LIBS vtt::config)
+  PUBLIC_LIBS vtt::config vtt::messages)
 
-# The backends need the generated types of the msgs work; until they exist, skip them rather
-# than break configure for everyone working in this tree.
-if(TARGET vtt::dds_fastdds_types AND TARGET vtt::dds_cyclonedds_types)
-  vtt_add_library(dds_fastdds
-    SOURCES
-      fastdds/fastdds_endpoints.cpp
-      fastdds/fastdds_participant.cpp
-      fastdds/fastdds_qos.cpp
-      fastdds/fastdds_reader_listener.cpp
-      fastdds/fastdds_writer_listener.cpp
-    PUBLIC_LIBS vtt::dds_transport
-    PRIVATE_LIBS vtt::dds_fastdds_types fastrtps fastcdr)
+vtt_add_library(dds_fastdds
+  SOURCES
+    fastdds/fastdds_endpoints.cpp
+    fastdds/fastdds_participant.cpp
+    fastdds/fastdds_qos.cpp
+    fastdds/fastdds_reader_listener.cpp
+    fastdds/fastdds_writer_listener.cpp
+  PUBLIC_LIBS vtt::dds_transport
+  PRIVATE_LIBS vtt::dds_fastdds_types fastrtps fastcdr)
 
-  vtt_add_library(dds_cyclonedds
-    SOURCES
-      cyclonedds/cyclonedds_domain.cpp
-      cyclonedds/cyclonedds_endpoints.cpp
-      cyclonedds/cyclonedds_participant.cpp
-      cyclonedds/cyclonedds_qos.cpp
-      cyclonedds/cyclonedds_reader_listener.cpp
-      cyclonedds/cyclonedds_writer_listener.cpp
-    PUBLIC_LIBS vtt::dds_transport
-    PRIVATE_LIBS vtt::dds_cyclonedds_types CycloneDDS::ddsc)
+vtt_add_library(dds_cyclonedds
+  SOURCES
+    cyclonedds/cyclonedds_domain.cpp
+    cyclonedds/cyclonedds_endpoints.cpp
+    cyclonedds/cyclonedds_participant.cpp
+    cyclonedds/cyclonedds_qos.cpp
+    cyclonedds/cyclonedds_reader_listener.cpp
+    cyclonedds/cyclonedds_writer_listener.cpp
+  PUBLIC_LIBS vtt::dds_transport
+  PRIVATE_LIBS vtt::dds_cyclonedds_types CycloneDDS::ddsc)
 
-  vtt_add_library(dds
-    SOURCES
-      transport/endpoint_factory.cpp
-      transport/participant.cpp
-    PUBLIC_LIBS vtt::dds_transport
-    PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds)
-else()
-  message(STATUS "vtt: DDS backends skipped until vtt::dds_fastdds_types/dds_cyclonedds_types exist")
-endif()
+vtt_add_library(dds
+  SOURCES
+    transport/endpoint_factory.cpp
+    transport/participant.cpp
+  PUBLIC_LIBS vtt::dds_transport
+  PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds)

@@ -2,7 +2,9 @@
 /// Lets a backend destroy a vendor listener safely: every vendor callback passes through the
 /// gate (concurrently with others: no lock order with vendor mutexes is imposed), and close()
 /// waits for the callbacks in flight and turns later ones into no-ops.
+#include <mutex>
 #include <shared_mutex>
+#include <utility>
 
 namespace vtt::dds::detail {
 
