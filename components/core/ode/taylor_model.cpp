@@ -59,9 +59,6 @@ Interval quadratic_range(double a, double b) {
   return r;
 }
 
-/// Sum over m of |c_m| with upward rounding.
-double l1_all(const TaylorModel& a) { return add_up(std::fabs(a[0]), linear_l1(a)); }
-
 }  // namespace
 
 void TaylorModel::reset(const MonomialBasis& basis) {
@@ -145,7 +142,8 @@ double ldb_side(const TaylorModel& t, int side) {
     const Interval r = poly_range_on(t, dom.data(), nonlinear);
     best = side < 0 ? std::fmax(best, r.lower()) : std::fmin(best, r.upper());
     const double w = nonlinear.width();
-    if (!(w < Interval::kInf)) break;
+    // Shrinking can gain at most w: stop once that is negligible against the range itself.
+    if (!(w < Interval::kInf) || w <= 1e-9 * r.width()) break;
     bool shrunk = false;
     for (int v = 0; v < n; ++v) {
       const double a = t[MonomialBasis::linear(v)];
@@ -254,9 +252,11 @@ void tm_mul_add(const TaylorModel& a, const TaylorModel& b, TaylorModel& out) {
   if (&out == &a || &out == &b) throw std::logic_error("tm_mul_add: out aliases an operand");
   const MonomialBasis& basis = a.basis();
   const int size = basis.size();
-  std::array<std::int16_t, MonomialBasis::kMaxSize> ia{};
-  std::array<std::int16_t, MonomialBasis::kMaxSize> ib{};
-  std::array<double, MonomialBasis::kMaxSize + 1> suffix_b{};  // sum of |b| over ib[s..]
+  // Deliberately not value-initialised (12 KB of zeroing per call was the dominant cost for
+  // small bases): only the first na / nb (+1) entries are written and then read.
+  std::array<std::int16_t, MonomialBasis::kMaxSize> ia;
+  std::array<std::int16_t, MonomialBasis::kMaxSize> ib;
+  std::array<double, MonomialBasis::kMaxSize + 1> suffix_b;  // sum of |b| over ib[s..]
   int na = 0;
   int nb = 0;
   double la = 0.0;
@@ -300,8 +300,8 @@ void tm_mul_add(const TaylorModel& a, const TaylorModel& b, TaylorModel& out) {
   const bool ra_zero = a.remainder().lower() == 0.0 && a.remainder().upper() == 0.0;
   const bool rb_zero = b.remainder().lower() == 0.0 && b.remainder().upper() == 0.0;
   if (!ra_zero || !rb_zero) {
-    const Interval pa = poly_range_cheap(a);
-    const Interval pb = poly_range_cheap(b);
+    const Interval pa = symmetric(la);  // |P_a| <= sum |a_k| on [-1, 1]^n
+    const Interval pb = symmetric(lb);
     rem += pa * b.remainder() + a.remainder() * pb + a.remainder() * b.remainder();
   }
   out.set_remainder(rem);
@@ -310,35 +310,39 @@ void tm_mul_add(const TaylorModel& a, const TaylorModel& b, TaylorModel& out) {
 void tm_scale(const TaylorModel& a, const Interval& s, TaylorModel& out) {
   if (&out != &a) check_same_basis(a, out);
   const double m = s.mid();
-  const Interval rs = s - m;
-  const Interval pa =
-      (rs.lower() == 0.0 && rs.upper() == 0.0) ? Interval(0.0) : poly_range_cheap(a);
+  const double rs = (s - m).mag();  // |s - m| <= rs
+  double la = 0.0;                  // |P_a| <= sum |a_k| on [-1, 1]^n
   double l1 = 0.0;
   for (int k = 0; k < a.size(); ++k) {
-    out[k] = a[k] * m;
+    const double ak = a[k];  // out may alias a
+    la = add_up(la, std::fabs(ak));
+    out[k] = ak * m;
     l1 = add_up(l1, std::fabs(out[k]));
   }
-  const double err = add_up(mul_up(gamma_up(1), l1), underflow_bound(a.size()));
-  out.set_remainder(a.remainder() * s + pa * rs + symmetric(err));
+  const double err =
+      add_up(add_up(mul_up(gamma_up(1), l1), underflow_bound(a.size())), mul_up(la, rs));
+  out.set_remainder(a.remainder() * s + symmetric(err));
 }
 
 void tm_add_scaled(const TaylorModel& a, const Interval& s, TaylorModel& out) {
   check_same_basis(a, out);
   if (&out == &a) throw std::logic_error("tm_add_scaled: out aliases the operand");
   const double m = s.mid();
-  const Interval rs = s - m;
-  const Interval pa =
-      (rs.lower() == 0.0 && rs.upper() == 0.0) ? Interval(0.0) : poly_range_cheap(a);
-  const double lout = l1_all(out);
+  const double rs = (s - m).mag();  // |s - m| <= rs
+  double la = 0.0;                  // |P_a| <= sum |a_k| on [-1, 1]^n
+  double lout = 0.0;
   double l1 = 0.0;
   for (int k = 0; k < a.size(); ++k) {
+    lout = add_up(lout, std::fabs(out[k]));
+    la = add_up(la, std::fabs(a[k]));
     const double p = a[k] * m;
     l1 = add_up(l1, std::fabs(p));
     out[k] += p;
   }
   // Each coefficient is an inner product of length 2 (old value * 1 + a_k * m).
-  const double err = add_up(mul_up(gamma_up(2), add_up(lout, l1)), underflow_bound(a.size()));
-  out.set_remainder(out.remainder() + a.remainder() * s + pa * rs + symmetric(err));
+  const double err = add_up(
+      add_up(mul_up(gamma_up(2), add_up(lout, l1)), underflow_bound(a.size())), mul_up(la, rs));
+  out.set_remainder(out.remainder() + a.remainder() * s + symmetric(err));
 }
 
 namespace {

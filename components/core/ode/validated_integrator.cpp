@@ -301,12 +301,14 @@ void ValidatedIntegrator::enclose_over_step(const Interval& h, IVector& over_ste
   const auto& tms = ws_->tm_sweep;
   const Interval tau_power = pow(tau, k + 1);
   for (int i = 0; i < n_; ++i) {
+    // x(t_k + tau) = x_0 + sum_{j>=1} x_j tau^j + x_{K+1}(zeta) tau^{K+1} along each solution;
+    // x_0 is the solution's own state at t_k, which lies in the (tight) box of t_k.
     Interval y(0.0);
-    for (int j = k; j >= 0; --j) {
+    for (int j = k; j >= 1; --j) {
+      if (!tms.state_is_zero(i, j)) y += tms.state(i, j).bound_cheap();
       y = y * tau;
-      if (!tms.state_is_zero(i, j)) y += tms.state(i, j).bound_fast();
     }
-    y += ws_->remainder[i] * tau_power + ws_->deviation[i];
+    y += ws_->box[i] + ws_->remainder[i] * tau_power + ws_->deviation[i];
     over_step(i) = intersect(y, ws_->apriori[i]);
   }
 }
