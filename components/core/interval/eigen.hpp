@@ -6,8 +6,9 @@
 // Eigen evaluates products by sums of Interval products, each rounded outward, so the result
 // encloses the exact product of any real matrices inside the operands. Dynamic-size products
 // go through Eigen's gemm/gemv, which multiplies by alpha = [1, 1]: still sound, possibly one
-// ulp wider. Algorithms that compare scalars (pivoting LU, norms with ordering) are not
-// supported: Interval deliberately has no operator<.
+// ulp wider. abs2 (squaredNorm, norm, cwiseAbs2) uses sqr, not x * x, so it is non-negative
+// and tight for intervals around 0. Algorithms that compare scalars (pivoting LU, isApprox,
+// maxCoeff) do not compile: Interval deliberately has no operator<.
 #include <Eigen/Core>
 #include <limits>
 
@@ -49,5 +50,14 @@ template <typename BinaryOp>
 struct ScalarBinaryOpTraits<double, vtt::Interval, BinaryOp> {
   using ReturnType = vtt::Interval;
 };
+
+namespace internal {
+// |x|^2 of a real interval is sqr(x): Eigen's default x * x would let the lower bound go
+// negative for intervals around 0.
+template <>
+struct abs2_impl<vtt::Interval> {
+  static vtt::Interval run(const vtt::Interval& x) { return vtt::sqr(x); }
+};
+}  // namespace internal
 
 }  // namespace Eigen

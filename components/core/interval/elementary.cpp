@@ -150,7 +150,17 @@ Interval atan2(const Interval& y, const Interval& x) noexcept {
       hi = std::max(hi, exact ? 0.0 : libm_up(t));
     }
   }
-  return intersect(Interval(lo, hi), full);
+  // Clamp to the quadrants the box lies in (keeps exact 0 and pi/2 limits, e.g. at x = inf).
+  double floor_angle = -Interval::kPiHi, ceil_angle = Interval::kPiHi;
+  if (y.lower() >= 0.0) floor_angle = 0.0;
+  if (y.upper() <= 0.0 && y.lower() < 0.0) ceil_angle = 0.0;  // y = [0, 0] may give pi
+  if (x.lower() >= 0.0) {
+    floor_angle = std::max(floor_angle, -kHalfPiHi);
+    ceil_angle = std::min(ceil_angle, kHalfPiHi);
+  }
+  if (x.upper() <= 0.0 && y.lower() >= 0.0) floor_angle = 0.5 * Interval::kPiLo;
+  if (x.upper() <= 0.0 && y.upper() < 0.0) ceil_angle = -0.5 * Interval::kPiLo;
+  return intersect(Interval(lo, hi), Interval(floor_angle, ceil_angle));
 }
 
 }  // namespace vtt

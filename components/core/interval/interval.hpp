@@ -14,24 +14,39 @@
 // - operator== is SET equality (same bounds, or both empty); there is deliberately no <, <=:
 //   use certainly_less() / possibly_less() so that no comparison pretends to be total.
 //
-// Rounding strategy (see rounding.hpp): + - * / sqrt are computed in round-to-nearest (the FPU
-// mode is never changed) and each bound is moved one double outward with inlined bit
-// arithmetic, unless the result is cheaply proved exact (TwoSum for + and -, zero operands).
-// IEEE-754 correct rounding of these operations makes this sound.
+// Rounding strategy (rounding.hpp). The FPU stays in round-to-nearest (other code relies on
+// it; switching modes also costs more than the arithmetic). + - * / sqrt are correctly rounded
+// by IEEE-754, so the nearest double is within half an ulp of the exact result, and moving it
+// one double outward (inlined, branch-free bit arithmetic) gives a bound. The step is skipped
+// when the result is cheaply proved exact, which keeps point and integer computations tight:
+// TwoSum's error term for + and - (also decides the direction: a correctly directed bound),
+// a zero operand, products whose significands have at most 53 significant bits together
+// (small integers, powers of two) and quotients / square roots verified by such a product.
+// Underflowed products keep the side bounded by the signed zero. Overflow rounds toward
+// +-DBL_MAX on the inner side and to +-inf on the outer side. Requires SSE2 doubles, no FMA
+// contraction (-ffp-contract=off, the default with -std=c++20) and no -ffast-math.
 //
-// Transcendental functions (interval.cpp) wrap glibc's libm, which is not correctly rounded.
-// Error bounds: glibc 2.36 (Debian 12) documents, for x86_64, maximum known errors of 1 ulp for
-// sin, cos, exp, log, atan, atan2 (manual, "Errors in Math Functions"; the current sin/cos/exp/log
-// implementations are designed for < 0.55 ulp). We assume 2 ulps (a safety factor of 2) and widen
-// each libm result by kLibmUlps = 4 doubles on each side: 4 steps cover 2 ulps of the exact value
-// even when the exact value lies in the binade above the returned double (where steps are half
-// the size). The MPFR test suite measures the actual error and asserts it stays within 1 ulp,
-// so the margin is checked, not assumed. Exact special values are kept tight: exp(0) = 1,
-// log(1) = 0, sin(0) = 0, cos(0) = 1, atan(0) = 0. Results are clamped to the true range
-// (sin/cos to [-1, 1], exp to [0, inf], atan to +-pi/2, atan2 to +-pi, using outward pi bounds).
-// sin/cos: the extrema k*pi/2 are located with an interval enclosure of pi (x / [pi] with
-// outward rounding), so an input interval whose ends are within rounding of k*pi/2 gets the
-// extremum included; |x| > 2^50 gives [-1, 1] (the quadrant is then not resolvable in doubles).
+// Elementary functions (elementary.cpp) wrap glibc's libm, which is not correctly rounded.
+// Error bound used: 2 ulps of the exact value, for exp, log, sin, cos, tan, atan and atan2 on
+// any double argument (glibc reduces trig arguments exactly, with Payne-Hanek, at any size).
+// Why it holds: glibc's x86_64 ulps table (sysdeps/x86_64/fpu/libm-test-ulps, the source of
+// the manual's "Errors in Math Functions" table) lists at most 1 ulp for each of these in
+// round-to-nearest, and the implementations used since glibc 2.28 (exp, log, sin, cos) are
+// designed for about 0.52 ulp; those figures are measured, not proven, hence a safety factor
+// of 2. Each libm value is widened by kLibmUlps = 4 doubles per side: 4 steps cover 2 ulps of
+// the exact value even when it lies in the binade above (where steps are half as large).
+// Checked, not assumed: the MPFR suite (tests/unit/core/interval) measures the libm error on
+// every sampled point, adversarial ones included, and fails above 1 ulp. Measured maxima on
+// Debian 12 (glibc 2.36, x86_64 FMA variants), slow sweep of ~29 million elementary-function
+// checks: exp 0.507, log 0.511, sin 0.515, cos 0.561, tan 0.682, atan 0.518, atan2 0.518 ulp.
+// Exact special values stay tight: exp(0) = 1, log(1) = 0, sin(0) = atan(0) = tan(0) = 0,
+// cos(0) = 1, atan2(+0, x > 0) = 0. Results are clamped to the
+// true ranges ([-1, 1]; [0, inf]; +-pi/2 and +-pi with outward bounds of pi).
+// sin / cos / tan: the monotone pieces are found by locating the extrema (poles for tan)
+// (k + shift) pi with outward-rounded bounds of x / pi (products with an enclosure of 1 / pi),
+// so an interval whose end is within rounding of k pi / 2 always gets the extremum +-1 (or the
+// pole: entire). This may add an extremum an end misses by less than |x| 2^-52, which costs
+// under an ulp for |x| < 1e7. |x| > 2^50 gives [-1, 1] (tan: entire).
 #include <cmath>
 #include <iosfwd>
 #include <limits>

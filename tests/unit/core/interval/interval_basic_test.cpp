@@ -190,6 +190,34 @@ TEST(Interval, ArithmeticBasics) {
   EXPECT_TRUE(sin(Interval::empty()).is_empty());
 }
 
+TEST(Interval, Unbounded) {
+  const Interval pos(1.0, kInf), neg(-kInf, -1.0), all = Interval::entire();
+  EXPECT_EQ(pos + Interval(1.0, 2.0), Interval(2.0, kInf));
+  EXPECT_EQ(neg - pos, Interval(-kInf, -2.0));
+  EXPECT_EQ(pos * Interval(-1.0), Interval(-kInf, -1.0));
+  EXPECT_EQ(all * Interval(0.0), Interval(0.0));
+  EXPECT_EQ(Interval(0.0, kInf) * Interval(-kInf, 0.0), Interval(-kInf, 0.0));
+  EXPECT_EQ(pos * neg, Interval(-kInf, -1.0));
+  EXPECT_EQ(Interval(-1.0, 1.0) * pos, all);
+  EXPECT_EQ(pos / pos, Interval(0.0, kInf));
+  EXPECT_EQ(Interval(1.0, 2.0) / pos, Interval(0.0, 2.0));
+  EXPECT_EQ(pos / Interval(0.0, kInf), Interval(0.0, kInf));
+  EXPECT_EQ(all / Interval(2.0), all);
+  EXPECT_EQ(sqr(neg), Interval(1.0, kInf));
+  EXPECT_EQ(pow(neg, 3), Interval(-kInf, -1.0));
+  EXPECT_EQ(pow(pos, -2), Interval(0.0, 1.0));
+  EXPECT_EQ(sqrt(Interval(-kInf, 4.0)), Interval(0.0, 2.0));
+  EXPECT_EQ(exp(all), Interval(0.0, kInf));
+  EXPECT_EQ(log(Interval(0.0, kInf)), all);
+  EXPECT_EQ(abs(all), Interval(0.0, kInf));
+  EXPECT_EQ(cos(pos), Interval(-1.0, 1.0));
+  EXPECT_TRUE(tan(pos).is_entire());
+  const Interval a = atan(pos);
+  EXPECT_TRUE(a.contains(M_PI / 2) && a.upper() <= Interval::kPiHi / 2);
+  EXPECT_TRUE(atan2(pos, Interval(1.0, kInf)).contains(Interval(1e-300, M_PI / 2)));
+  EXPECT_TRUE(atan2(pos, Interval(1.0, kInf)).subset_of(Interval(0.0, Interval::kPiHi / 2)));
+}
+
 TEST(Interval, Overflow) {
   const double big = std::numeric_limits<double>::max();
   const Interval s = Interval(big) + Interval(big);
@@ -252,6 +280,10 @@ TEST(Box, EigenOperations) {
   const IVector dma = dm * d;
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(dma(i).contains(ma(i)));
 
+  EXPECT_EQ(a.squaredNorm(), Interval(4.0, 6.0));  // abs2 is sqr: [0,1] + [0,1] + 4
+  EXPECT_TRUE(a.norm().contains(2.0));
+  EXPECT_EQ(a.cwiseAbs()(1), Interval(0.0, 1.0));
+  EXPECT_EQ(a.sum(), Interval(1.0, 4.0));
   EXPECT_EQ(mid(a), Eigen::Vector3d(0.5, 0.0, 2.0));
   EXPECT_EQ(width(a), Eigen::Vector3d(1.0, 2.0, 0.0));
   EXPECT_EQ(max_width(a), 2.0);
