@@ -22,4 +22,18 @@ IVector IntegrationResult::tube_hull() const {
   return h;
 }
 
+IVector IntegrationResult::enclosure_over(const Interval& time) const {
+  const Eigen::Index n = initial_box.size();
+  const IVector everything = IVector::Constant(n, Interval::entire());
+  if (time.is_empty() || steps.empty() || time.lower() < start_time ||
+      time.upper() > reached_time()) {
+    return everything;
+  }
+  IVector h = IVector::Constant(n, Interval::empty());
+  for (const IntegrationStep& s : steps) {
+    if (s.time.intersects(time)) h = hull(h, s.over_step);
+  }
+  return is_empty(h) ? everything : h;
+}
+
 }  // namespace vtt

@@ -50,6 +50,11 @@ struct IntegrationResult {
   const IVector& final_box() const { return steps.empty() ? initial_box : steps.back().at_end; }
   /// Hull of over_step over all steps (the whole tube in one box; the initial box if none).
   IVector tube_hull() const;
+  /// Enclosure of x(t) for all t in `time`: the hull of over_step of the steps that meet it.
+  /// Where `time` is not inside [start_time, reached_time()] the result is the entire box
+  /// (nothing is known there), never an empty one, so that inclusion checks cannot pass
+  /// vacuously. A point time on a step boundary uses both steps' over_step boxes.
+  IVector enclosure_over(const Interval& time) const;
 
   double start_time = 0.0;  ///< t0 [s]
   IVector initial_box;      ///< the initial box as given

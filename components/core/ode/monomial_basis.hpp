@@ -35,7 +35,7 @@ class MonomialBasis {
   int end_of_degree(int d) const { return d >= order_ ? size_ : end_of_degree_[d]; }
   /// Exponents of monomial m (variables() entries).
   const std::uint8_t* exponents(int m) const {
-    return &exponents_[static_cast<std::size_t>(m) * variables_];
+    return exponents_.data() + static_cast<std::size_t>(m) * variables_;  // also for n = 0
   }
 
  private:

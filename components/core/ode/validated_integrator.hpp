@@ -55,7 +55,8 @@ struct IntegratorSettings {
   /// Adaptive mode: step h chosen so that the interval bound of the order-K Taylor term over the
   /// current box, |x_K| h^K, is about `tolerance` (absolute, state units). > 0.
   double tolerance = 1e-12;
-  /// Step bounds [s]: 0 < min_step <= max_step.
+  /// Step bounds [s]: 0 < min_step <= max_step. max_step also bounds the time span of each
+  /// over_step box: a tube checked against obstacles wants it short (e.g. the control period).
   double min_step = 1e-6;
   double max_step = 2.0;
   /// > 0: fixed-step mode (cheap, no step estimation): every step is fixed_step [s] (the last

@@ -197,6 +197,28 @@ TEST(ValidatedIntegrator, FixedStepModeUsesTheGivenStep) {
   EXPECT_EQ(r.steps[0].time, Interval(0.0, 0.25));
 }
 
+TEST(ValidatedIntegrator, EnclosureOverTimeIsSoundAndNeverEmpty) {
+  DubinsCar car;
+  IntegratorSettings s;
+  s.max_step = 0.5;
+  ValidatedIntegrator integrator(car, s);
+  IVector x0 = IVector::Constant(3, Interval(-0.01, 0.01));
+  const IVector p = DubinsCar::parameter_box(Interval(1.0), Interval(0.2), 0.0, 0.0);
+  const IntegrationResult r = integrator.integrate(x0, p, 1.0, 3.0);
+  ASSERT_TRUE(r.ok()) << r.failure;
+  const IVector e = r.enclosure_over(Interval(1.2, 2.7));
+  for (double t = 1.2; t <= 2.7; t += 0.01) {
+    const Eigen::Vector3d x =
+        DubinsCar::flow<double>(Eigen::Vector3d(0.01, -0.01, 0.01), 1.0, 0.2, t - 1.0);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(e(i).contains(x[i])) << t;
+  }
+  EXPECT_LT(e(0).width(), 2.05);  // whole steps [1, 3]: about 2 m travelled plus the box
+  for (const Interval& outside : {Interval(0.5, 1.5), Interval(2.5, 3.5), Interval::empty()}) {
+    const IVector all = r.enclosure_over(outside);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(all(i).is_entire());
+  }
+}
+
 TEST(ValidatedIntegrator, MisuseThrows) {
   DubinsCar car;
   ValidatedIntegrator integrator(car);
