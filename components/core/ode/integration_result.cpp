@@ -24,7 +24,7 @@ IVector IntegrationResult::tube_hull() const {
 
 IVector IntegrationResult::enclosure_over(const Interval& time) const {
   const Eigen::Index n = initial_box.size();
-  const IVector everything = IVector::Constant(n, Interval::entire());
+  IVector everything = IVector::Constant(n, Interval::entire());
   if (time.is_empty() || steps.empty() || time.lower() < start_time ||
       time.upper() > reached_time()) {
     return everything;
