@@ -1,0 +1,221 @@
+#include "plant/plant_controller.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "core/interval/box.hpp"
+#include "plant/ros_time.hpp"
+
+namespace vtt::plant_node {
+
+namespace {
+
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+/// The brake is a zero-speed command of 1 ns that supersedes everything in force or scheduled
+/// (DubinsPlant has no cancel): after it the car is braked, and 1 ns of turn-rate disturbance
+/// moves the heading by < 1e-10 rad, far below what any enclosure resolves.
+constexpr std::int64_t kBrakeNs = 1;
+
+std::string box_text(const StateBox& b) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "x [" << b(0).lower() << ", " << b(0).upper() << "] y [" << b(1).lower() << ", "
+     << b(1).upper() << "] theta [" << b(2).lower() << ", " << b(2).upper() << "]";
+  return os.str();
+}
+
+}  // namespace
+
+std::uint64_t PlantCounters::refused_total() const {
+  std::uint64_t n = 0;
+  for (const std::uint64_t r : refused) n += r;
+  return n;
+}
+
+PlantController::PlantController(const ControllerSettings& settings, std::int64_t epoch_ns)
+    : settings_(settings),
+      epoch_ns_(epoch_ns),
+      time_ns_(epoch_ns),
+      plant_(settings.x0,
+             plant::DisturbanceSource(settings.disturbance, settings.disturbance_mode,
+                                      settings.seed * 2 + 1, settings.switch_period_s),
+             0.0),
+      sensor_(settings.sensor, settings.seed * 2 + 2),
+      gate_(settings.gate) {
+  if (is_empty(settings.goal)) throw std::invalid_argument("PlantController: empty goal box");
+}
+
+std::vector<PlantEvent> PlantController::take_events() { return std::exchange(events_, {}); }
+
+void PlantController::event(bool warning, std::string text) {
+  std::ostringstream os;
+  os.precision(3);
+  os << std::fixed << "t=" << rel(time_ns_) << " s: " << text;
+  events_.push_back({warning, os.str()});
+}
+
+bool PlantController::commanded_at(std::int64_t t) const {
+  for (auto w = windows_.rbegin(); w != windows_.rend(); ++w) {
+    if (w->start <= t) return t < w->end;
+  }
+  return false;
+}
+
+bool PlantController::expecting_at(std::int64_t t) const {
+  // A window is in force from its start until its end or the next window's start.
+  for (std::size_t i = 0; i < windows_.size(); ++i) {
+    const std::int64_t end = i + 1 < windows_.size()
+                                 ? std::min(windows_[i].end, windows_[i + 1].start)
+                                 : windows_[i].end;
+    if (!windows_[i].stop && end > t) return true;
+  }
+  return false;
+}
+
+std::int64_t PlantController::next_change_after(std::int64_t t) const {
+  std::int64_t next = kNever;
+  for (const Window& w : windows_) {
+    if (w.start > t) next = std::min(next, w.start);
+    if (w.start <= t && w.end > t) next = std::min(next, w.end);
+  }
+  return next;
+}
+
+void PlantController::advance(std::int64_t now_ns) {
+  while (time_ns_ < now_ns) {
+    step_to(std::min(now_ns, next_change_after(time_ns_)));
+  }
+}
+
+void PlantController::step_to(std::int64_t t) {
+  plant_.advance_to(rel(t));
+  time_ns_ = t;
+  note_motion(t);
+  prune(t);
+}
+
+void PlantController::note_motion(std::int64_t t) {
+  const Window* in_force = nullptr;
+  for (auto w = windows_.rbegin(); w != windows_.rend(); ++w) {
+    if (w->start <= t) {
+      if (t < w->end) in_force = &*w;
+      break;
+    }
+  }
+  const bool moving = in_force != nullptr && !in_force->stop;
+  if (moving && !was_moving_) {
+    if (was_stopped_by_fault_) {
+      ++counters_.resumes;
+      event(false, "resumed: a valid command is in force again");
+    } else if (!ever_moved_) {
+      event(false, "moving: first command in force");
+    }
+    ever_moved_ = true;
+    was_stopped_by_fault_ = false;
+    silence_brake_ = false;
+    state_text_ = "moving";
+  } else if (!moving && was_moving_ && !silence_brake_) {
+    if (in_force != nullptr) {
+      state_text_ = "stopped by the tracker's stop command";
+      event(false, state_text_);
+    } else {
+      ++counters_.safe_stops;
+      was_stopped_by_fault_ = true;
+      state_text_ = "stopped: the command expired with no successor (v = 0)";
+      event(true, "safe stop: " + state_text_.substr(9));
+    }
+  }
+  was_moving_ = moving;
+}
+
+void PlantController::prune(std::int64_t t) {
+  // A window whose successor has started is never in force again; nor is an expired one.
+  while (windows_.size() >= 2 && windows_[1].start <= t) windows_.erase(windows_.begin());
+  if (!windows_.empty() && windows_.front().end <= t) windows_.erase(windows_.begin());
+}
+
+void PlantController::schedule(const Window& w) {
+  std::erase_if(windows_, [&](const Window& s) { return s.start >= w.start; });
+  windows_.push_back(w);
+}
+
+Verdict PlantController::on_command(const msg::Command& c, std::int64_t now_ns) {
+  advance(now_ns);
+  ++counters_.received;
+  Verdict verdict = goal_reached_ ? Verdict{Refusal::kFinished, "the goal is already reached"}
+                                  : gate_.judge(c, time_ns_);
+  if (verdict.accepted()) {
+    const std::int64_t start = to_ns(c.start);
+    const std::int64_t horizon = to_ns(c.horizon);
+    if (!plant_.submit({c.v, c.u, rel(start), static_cast<double>(horizon) * 1e-9})) {
+      verdict = {Refusal::kLate, "the simulation refused it (start before its time)"};
+    } else {
+      gate_.accept(c);
+      schedule({start, start + horizon, c.v == 0.0});
+      ++counters_.accepted;
+      note_motion(time_ns_);
+      return verdict;
+    }
+  }
+  ++counters_.refused[static_cast<std::size_t>(*verdict.refusal)];
+  last_refusal_ = "seq " + std::to_string(c.seq) + ": " + std::string(to_string(*verdict.refusal)) +
+                  ": " + verdict.detail;
+  event(true, "refused command " + last_refusal_);
+  return verdict;
+}
+
+void PlantController::on_malformed_command(const std::string& reason) {
+  // validate() words a NaN or infinite number as "... is not a finite number" or "NaN bound".
+  const bool non_finite = reason.find("not a finite number") != std::string::npos ||
+                          reason.find("NaN") != std::string::npos;
+  const Refusal r = non_finite ? Refusal::kNonFinite : Refusal::kMalformed;
+  ++counters_.received;
+  ++counters_.refused[static_cast<std::size_t>(r)];
+  last_refusal_ = std::string(to_string(r)) + ": " + reason;
+  event(true, "refused command " + last_refusal_);
+}
+
+void PlantController::on_silence(Silence cause, std::int64_t now_ns) {
+  advance(now_ns);
+  if (goal_reached_ || !expecting_at(time_ns_)) {
+    ++counters_.idle_silences;
+    return;
+  }
+  const char* why = cause == Silence::kDeadlineMissed ? "command deadline missed"
+                                                      : "the tracker's command writer is gone";
+  ++(cause == Silence::kDeadlineMissed ? counters_.deadline_misses : counters_.tracker_lost);
+  ++counters_.safe_stops;
+  std::int64_t cancelled_end = time_ns_;
+  for (const Window& w : windows_) cancelled_end = std::max(cancelled_end, w.end);
+  gate_.cancel_until(cancelled_end);
+  plant_.submit({0.0, 0.0, rel(time_ns_), static_cast<double>(kBrakeNs) * 1e-9});
+  schedule({time_ns_, time_ns_ + kBrakeNs, true});
+  silence_brake_ = true;
+  was_stopped_by_fault_ = true;
+  was_moving_ = false;
+  state_text_ = std::string("stopped: ") + why + " (v = 0)";
+  std::ostringstream os;
+  os.precision(3);
+  os << std::fixed << "safe stop at once: " << why
+     << "; commands starting before t=" << rel(cancelled_end) << " s are refused";
+  event(true, os.str());
+}
+
+StateBox PlantController::measure() {
+  ++counters_.poses;
+  const StateBox enclosure = sensor_.measure(plant_.state());
+  const bool idle = !commanded_at(time_ns_) && next_change_after(time_ns_) == kNever;
+  if (!goal_reached_ && idle && subset_of(enclosure, settings_.goal)) {
+    goal_reached_ = true;
+    goal_time_ns_ = time_ns_;
+    state_text_ = "goal reached";
+    event(false, "goal reached: pose enclosure " + box_text(enclosure) + " inside the goal " +
+                     box_text(settings_.goal));
+  }
+  return enclosure;
+}
+
+}  // namespace vtt::plant_node

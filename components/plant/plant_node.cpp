@@ -1,0 +1,210 @@
+#include "plant/plant_node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <thread>
+#include <utility>
+
+#include "core/interval/box.hpp"
+#include "dds/transport/qos_profiles.hpp"
+#include "plant/plant_topics.hpp"
+#include "plant/ros_time.hpp"
+
+namespace vtt::plant_node {
+
+namespace {
+
+using dds::TopicNaming;
+
+dds::QosProfile with_deadline(dds::QosProfile qos, double period_s) {
+  qos.deadline = std::chrono::nanoseconds(seconds_to_ns(period_s));
+  return qos;
+}
+
+/// The ground-truth profile if the QoS file has one, else ROS 2's default (reliable, depth 10).
+const dds::QosProfile& truth_qos(const dds::QosProfiles& qos) {
+  return qos.contains("ground_truth") ? qos.at("ground_truth") : qos.at("default");
+}
+
+msg::StateEnclosure enclosure_message(const StateBox& box, std::int64_t stamp_ns,
+                                      const std::string& frame, std::uint64_t seq) {
+  msg::StateEnclosure m;
+  m.header = {time_from_ns(stamp_ns), frame};
+  m.seq = seq;
+  m.box.x = {box(0).lower(), box(0).upper()};
+  m.box.y = {box(1).lower(), box(1).upper()};
+  m.box.theta = {box(2).lower(), box(2).upper()};
+  return m;
+}
+
+msg::PoseStamped midpoint_message(const StateBox& box, const msg::Header& header) {
+  msg::PoseStamped p;
+  p.header = header;
+  const Eigen::Vector3d c = mid(box);
+  p.pose.position = {c[0], c[1], 0.0};
+  p.pose.orientation = {0.0, 0.0, std::sin(c[2] / 2.0), std::cos(c[2] / 2.0)};
+  return p;
+}
+
+/// Next time of a periodic task: one period on, or one period after now if it fell behind
+/// (a late tick is not repeated in a burst).
+std::int64_t next_tick(std::int64_t due, std::int64_t now, std::int64_t period) {
+  due += period;
+  return due <= now ? now + period : due;
+}
+
+}  // namespace
+
+PlantNode::PlantNode(const dds::ParticipantOptions& participant,
+                     const config::NodeIdentity& identity, const PlantSettings& settings,
+                     const Scenario& scenario)
+    : settings_(settings),
+      node_name_(identity.fully_qualified_name()),
+      epoch_ns_(wall_clock_ns()),
+      controller_(controller_settings(scenario, settings), epoch_ns_),
+      qos_(dds::load_qos_profiles(settings.qos_file)),
+      participant_(participant),
+      pose_(participant_.create_writer<msg::StateEnclosure>(
+          identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_period_s),
+          {}, TopicNaming::kRaw)),
+      midpoint_(participant_.create_writer<msg::PoseStamped>(
+          identity.dds_topic(kPoseMidpointTopic), qos_.at("default"), {}, TopicNaming::kRaw)),
+      truth_(participant_.create_writer<msg::StateStamped>(identity.dds_topic(kGroundTruthTopic),
+                                                           truth_qos(qos_), {}, TopicNaming::kRaw)),
+      status_(participant_.create_writer<msg::DiagnosticArray>(
+          identity.dds_topic(kDiagnosticsTopic), qos_.at("status"), {}, TopicNaming::kRaw)) {
+  dds::ReaderEvents events;
+  events.deadline_missed = [this](const dds::CountStatus&) {
+    on_silence(Silence::kDeadlineMissed);
+  };
+  events.liveliness_changed = [this](const dds::LivelinessChangedStatus& s) {
+    if (s.alive_count == 0) on_silence(Silence::kTrackerGone);
+  };
+  events.matched = [this](const dds::MatchedStatus& s) {
+    if (s.current_count == 0) on_silence(Silence::kTrackerGone);
+  };
+  events.rejected = [this](const dds::RejectedSample& r) {
+    const std::lock_guard lock(mutex_);
+    controller_.on_malformed_command(r.reason);
+  };
+  events.incompatible_qos = [this](const dds::IncompatibleQosStatus& s) {
+    const std::lock_guard lock(mutex_);
+    qos_problem_ = "a command writer with incompatible QoS (" + s.policy +
+                   ") cannot be matched: its deadline must not exceed command_deadline_s";
+  };
+  command_.emplace(participant_.create_reader<msg::Command>(
+      identity.dds_topic(kCommandTopic),
+      with_deadline(qos_.at("command"), settings.command_deadline_s),
+      [this](const msg::Command& c, const dds::SampleInfo&) { on_command(c); }, std::move(events),
+      TopicNaming::kRaw));
+}
+
+PlantNode::~PlantNode() { command_.reset(); }
+
+void PlantNode::on_command(const msg::Command& command) {
+  const std::lock_guard lock(mutex_);
+  controller_.on_command(command, wall_clock_ns());
+}
+
+void PlantNode::on_silence(Silence cause) {
+  const std::lock_guard lock(mutex_);
+  controller_.on_silence(cause, wall_clock_ns());
+}
+
+void PlantNode::print_events(std::ostream& out, std::ostream& err) {
+  std::vector<PlantEvent> events;
+  std::string qos_problem;
+  {
+    const std::lock_guard lock(mutex_);
+    events = controller_.take_events();
+    qos_problem = std::exchange(qos_problem_, {});
+  }
+  for (const PlantEvent& e : events) (e.warning ? err : out) << e.text << std::endl;
+  if (!qos_problem.empty()) err << "error: " << qos_problem << std::endl;
+}
+
+void PlantNode::publish_status(std::int64_t now_ns) {
+  msg::DiagnosticArray status;
+  {
+    const std::lock_guard lock(mutex_);
+    status = make_plant_status(controller_, node_name_, counts_, now_ns, epoch_ns_);
+  }
+  status_.write(status);
+}
+
+int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
+  const std::int64_t truth_period = seconds_to_ns(settings_.ground_truth_period_s);
+  const std::int64_t pose_period = seconds_to_ns(settings_.pose_period_s);
+  const std::int64_t status_period = seconds_to_ns(settings_.status_period_s);
+  const std::int64_t give_up = epoch_ns_ + seconds_to_ns(settings_.max_run_time_s);
+  std::int64_t next_truth = epoch_ns_;
+  std::int64_t next_pose = epoch_ns_;
+  std::int64_t next_status = epoch_ns_;
+  std::int64_t linger_until = -1;
+  {
+    const std::lock_guard lock(mutex_);
+    const Eigen::Vector3d& x = controller_.true_state();
+    out << "plant ready: " << dds::to_string(participant_.vendor()) << " domain "
+        << participant_.domain_id() << ", pose every " << settings_.pose_period_s
+        << " s, true start (" << x.transpose() << ") [debug]" << std::endl;
+  }
+  while (!stop.load()) {
+    const std::int64_t now = wall_clock_ns();
+    std::optional<msg::StateStamped> truth;
+    std::optional<msg::StateEnclosure> pose;
+    StateBox pose_box;
+    bool goal = false;
+    {
+      const std::lock_guard lock(mutex_);
+      controller_.advance(now);
+      const std::int64_t t = controller_.time_ns();
+      if (now >= next_truth) {
+        const Eigen::Vector3d& x = controller_.true_state();
+        truth = msg::StateStamped{{time_from_ns(t), settings_.frame_id}, x[0], x[1], x[2]};
+        ++counts_.ground_truth;
+        next_truth = next_tick(next_truth, now, truth_period);
+      }
+      if (now >= next_pose) {
+        pose_box = controller_.measure();
+        pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
+        next_pose = next_tick(next_pose, now, pose_period);
+      }
+      goal = controller_.goal_reached();
+    }
+    if (truth) truth_.write(*truth);
+    if (pose) {
+      pose_.write(*pose);
+      midpoint_.write(midpoint_message(pose_box, pose->header));
+    }
+    print_events(out, err);
+    if (now >= next_status) {
+      publish_status(now);
+      next_status = next_tick(next_status, now, status_period);
+    }
+    if (goal && linger_until < 0) {
+      linger_until = now + seconds_to_ns(settings_.linger_s);
+      publish_status(now);
+    }
+    if (goal && now >= linger_until) {
+      publish_status(now);
+      out << "goal reached: exiting with status 0" << std::endl;
+      return kExitGoalReached;
+    }
+    if (!goal && now >= give_up) {
+      publish_status(now);
+      err << "error: goal not reached within max_run_time_s = " << settings_.max_run_time_s
+          << " s: exiting with status 1" << std::endl;
+      return kExitGoalNotReached;
+    }
+    const std::int64_t wake = std::min({next_truth, next_pose, next_status});
+    const std::int64_t nap = std::clamp<std::int64_t>(wake - wall_clock_ns(), 0, 10'000'000);
+    std::this_thread::sleep_for(std::chrono::nanoseconds(nap));
+  }
+  publish_status(wall_clock_ns());
+  out << "shutdown requested: exiting with status 0" << std::endl;
+  return 0;
+}
+
+}  // namespace vtt::plant_node

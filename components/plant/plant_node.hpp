@@ -1,0 +1,68 @@
+#pragma once
+/// The plant process: PlantController behind DDS (topics: plant_topics.hpp).
+///
+/// Threads: run() owns the simulation clock, publishing the ground truth, the pose enclosure and
+/// the status on their periods; the command reader's callbacks (a vendor thread) judge and
+/// schedule commands at their arrival time. Both lock one mutex around the controller, whose
+/// calls are short (closed-form integration, no allocation-heavy work).
+#include <atomic>
+#include <cstdint>
+#include <iosfwd>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "config/node_identity.hpp"
+#include "core/scenario/scenario.hpp"
+#include "dds/transport/participant.hpp"
+#include "dds/transport/qos_profiles.hpp"
+#include "plant/plant_controller.hpp"
+#include "plant/plant_settings.hpp"
+#include "plant/plant_status.hpp"
+
+namespace vtt::plant_node {
+
+/// Exit statuses of run() (the launcher passes them on with on_exit: shutdown).
+inline constexpr int kExitGoalReached = 0;
+inline constexpr int kExitGoalNotReached = 1;
+
+class PlantNode {
+ public:
+  /// Creates the participant and every endpoint. Throws std::runtime_error when DDS refuses,
+  /// vtt::config::ConfigError for a bad QoS file, std::invalid_argument for bad settings.
+  PlantNode(const dds::ParticipantOptions& participant, const config::NodeIdentity& identity,
+            const PlantSettings& settings, const Scenario& scenario);
+  ~PlantNode();
+  PlantNode(const PlantNode&) = delete;
+  PlantNode& operator=(const PlantNode&) = delete;
+
+  /// Runs until the goal is reached and the linger time has passed (kExitGoalReached), until
+  /// max_run_time_s (kExitGoalNotReached), or until `stop` becomes true (kExitGoalReached if
+  /// the goal was reached by then, else 0 too: a requested shutdown is a clean exit).
+  /// Log lines go to `out` (information) and `err` (warnings).
+  int run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
+
+ private:
+  void on_command(const msg::Command& command);
+  void on_silence(Silence cause);
+  void publish_status(std::int64_t now_ns);
+  void print_events(std::ostream& out, std::ostream& err);
+
+  PlantSettings settings_;
+  std::string node_name_;
+  std::int64_t epoch_ns_;
+  std::mutex mutex_;  // guards controller_, counts_, qos_problem_
+  PlantController controller_;
+  PublishCounts counts_;
+  std::string qos_problem_;
+  dds::QosProfiles qos_;
+  dds::Participant participant_;
+  dds::Writer<msg::StateEnclosure> pose_;
+  dds::Writer<msg::PoseStamped> midpoint_;
+  dds::Writer<msg::StateStamped> truth_;
+  dds::Writer<msg::DiagnosticArray> status_;
+  // Last: destroyed first, so no callback runs while the rest is torn down.
+  std::optional<dds::Reader<msg::Command>> command_;
+};
+
+}  // namespace vtt::plant_node

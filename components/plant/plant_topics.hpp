@@ -1,0 +1,44 @@
+#pragma once
+/// The plant's topics (ROS names; the DDS topic is "rt" + name) and the keys of its status, shared
+/// by the plant, the demo monitor and the tests. A remap (-r /vtt/pose:=/x) changes a name for one
+/// process, as in ROS 2.
+///
+/// Time base of every stamp: ROS time = the system clock (ros_time.hpp).
+///  - /vtt/pose               vtt_msgs/StateEnclosure  at the pose rate: a box that contains the
+///                                                      true state at header.stamp
+///  - /vtt/pose_midpoint      geometry_msgs/PoseStamped the midpoint of that box (for rviz, ros2)
+///  - /vtt/cmd                vtt_msgs/Command          subscribed: applied on [start, start +
+///                                                      horizon] if it passes CommandGate
+///  - /vtt/debug/ground_truth vtt_msgs/StateStamped     the true state: ONLY for tests and figures
+///  - /diagnostics            diagnostic_msgs/DiagnosticArray, one status named after the node
+///                            ("/plant") with the keys below
+#include <string_view>
+
+namespace vtt::plant_node {
+
+inline constexpr std::string_view kPoseTopic = "/vtt/pose";
+inline constexpr std::string_view kPoseMidpointTopic = "/vtt/pose_midpoint";
+inline constexpr std::string_view kCommandTopic = "/vtt/cmd";
+inline constexpr std::string_view kGroundTruthTopic = "/vtt/debug/ground_truth";
+inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
+
+/// Status keys (DiagnosticStatus.values); numbers are decimal integers unless noted.
+namespace status_key {
+inline constexpr std::string_view kState = "state";  ///< text: moving, stopped: ..., goal reached
+inline constexpr std::string_view kGoalReached = "goal_reached";  ///< "true" / "false"
+inline constexpr std::string_view kTime = "time_s";               ///< seconds since plant start
+inline constexpr std::string_view kPoses = "poses_published";
+inline constexpr std::string_view kGroundTruth = "ground_truth_published";
+inline constexpr std::string_view kReceived = "commands_received";
+inline constexpr std::string_view kAccepted = "commands_accepted";
+inline constexpr std::string_view kRefused = "commands_refused";  ///< sum of refused.*
+inline constexpr std::string_view kRefusedPrefix = "refused.";    ///< + to_string(Refusal)
+inline constexpr std::string_view kDeadlineMisses = "command_deadline_misses";
+inline constexpr std::string_view kTrackerLost = "tracker_lost";
+inline constexpr std::string_view kIdleSilences = "idle_silences";
+inline constexpr std::string_view kSafeStops = "safe_stops";
+inline constexpr std::string_view kResumes = "resumes";
+inline constexpr std::string_view kLastRefusal = "last_refusal";  ///< text
+}  // namespace status_key
+
+}  // namespace vtt::plant_node

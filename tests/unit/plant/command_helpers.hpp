@@ -1,0 +1,29 @@
+#pragma once
+// Commands for the plant's unit tests (times in ns since the epoch).
+#include <cstdint>
+
+#include "dds/messages/vtt_msgs.hpp"
+#include "plant/ros_time.hpp"
+
+namespace vtt::plant_node::testing {
+
+inline msg::Command make_command(std::uint64_t seq, double v, double u, std::int64_t start_ns,
+                                 std::int64_t horizon_ns, std::int64_t stamp_ns) {
+  msg::Command c;
+  c.header.stamp = time_from_ns(stamp_ns);
+  c.header.frame_id = "map";
+  c.seq = seq;
+  c.v = v;
+  c.u = u;
+  c.start = time_from_ns(start_ns);
+  c.horizon = duration_from_ns(horizon_ns);
+  const double h = static_cast<double>(horizon_ns) * 1e-9;
+  c.enclosure.push_back({{0.0, h}, {{0, 10}, {0, 10}, {-4, 4}}});
+  return c;
+}
+
+/// A round epoch so that test times read easily (2023-11-14 22:13:20 UTC).
+inline constexpr std::int64_t kEpoch = 1'700'000'000'000'000'000;
+inline constexpr std::int64_t kMs = 1'000'000;
+
+}  // namespace vtt::plant_node::testing
