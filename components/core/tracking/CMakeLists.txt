@@ -9,4 +9,5 @@ vtt_add_library(tracking
     reference_planner.cpp
     tracker_settings.cpp
     tracker.cpp
+    scenario_settings.cpp
   PUBLIC_LIBS vtt::core)

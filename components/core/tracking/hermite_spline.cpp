@@ -66,4 +66,13 @@ std::array<Interval, 2> HermiteSpline::enclose(const Interval& s) const noexcept
   return out;
 }
 
+std::array<Interval, 2> HermiteSpline::enclose_velocity(const Interval& s) const noexcept {
+  std::array<Interval, 2> out;
+  for (int k = 0; k < 2; ++k) {
+    const auto& c = c_[k];
+    out[k] = (Interval(3.0) * c[3] * s + Interval(2.0) * c[2]) * s + c[1];
+  }
+  return out;
+}
+
 }  // namespace vtt::tracking

@@ -37,6 +37,8 @@ class HermiteSpline {
   /// Enclosure of the position over the time interval s (a subset of [0, duration]), component
   /// by component, by Horner's scheme with outward rounding. Sound for the polynomial.
   std::array<Interval, 2> enclose(const Interval& s) const noexcept;
+  /// Enclosure of the velocity P'(s) over the time interval s (a subset of [0, duration]).
+  std::array<Interval, 2> enclose_velocity(const Interval& s) const noexcept;
 
   /// End point and end velocity as given to the constructor.
   const std::array<double, 2>& end_point() const noexcept { return p1_; }

@@ -34,6 +34,9 @@ ReferencePlanner::ReferencePlanner(const ReferenceSettings& settings,
     fail("max_lookahead_boxes must be >= 1", static_cast<double>(settings.max_lookahead_boxes));
   }
   if (!(settings.cruise_speed > 0.0)) fail("cruise_speed must be > 0", settings.cruise_speed);
+  if (!(settings.max_reference_speed > 0.0)) {
+    fail("max_reference_speed must be > 0", settings.max_reference_speed);
+  }
   if (!(settings.min_duration_s > 0.0)) fail("min_duration_s must be > 0", settings.min_duration_s);
   if (settings.check_pieces < 1) fail("check_pieces must be >= 1", settings.check_pieces);
   if (settings.cover_pieces < 1) fail("cover_pieces must be >= 1", settings.cover_pieces);
@@ -64,7 +67,8 @@ std::array<double, 2> ReferencePlanner::end_velocity(const Tube& tube, std::size
     if (!(speed > 1e-12)) return {0.0, 0.0};
   }
   double v_ref = settings_.speed_from_tube && tube_has_direction ? speed : settings_.cruise_speed;
-  v_ref = std::clamp(v_ref, limits_.min_speed, limits_.max_speed);
+  v_ref = std::clamp(std::min(v_ref, settings_.max_reference_speed), limits_.min_speed,
+                     limits_.max_speed);
   // At the last box the reference slows to the minimum speed: the robot creeps into the goal and
   // the tracker stops it as soon as its enclosure is inside.
   if (target + 1 == tube.boxes.size()) v_ref = limits_.min_speed;
@@ -81,38 +85,59 @@ SplinePlan ReferencePlanner::plan(const Tube& tube, std::size_t from, const Flat
     const double d = std::max(dist(x.z, p1) / mean_speed, settings_.min_duration_s);
     return HermiteSpline(x.z, m0, p1, m1, d);
   };
+  const std::size_t far = lookahead_target(tube, from, x.z);
   if (!intersection) {
-    const std::size_t j = lookahead_target(tube, from, x.z);
-    const std::array<double, 2> m1 = end_velocity(tube, from, j);
-    HermiteSpline s = make(planar_mid(tube.boxes[j]), m1);
-    const bool ok = spline_inside(s, tube, from, j);
-    if (ok) return SplinePlan{s, t0_s, from, j, false, true};
+    // The furthest endpoint whose spline is consistent with the tube.
+    for (std::size_t j = far;; --j) {
+      HermiteSpline s = make(planar_mid(tube.boxes[j]), end_velocity(tube, from, j));
+      if (spline_inside(s, tube, from, j, x.theta))
+        return SplinePlan{s, t0_s, from, j, false, true};
+      if (j <= from + 1) break;
+    }
   }
   // The paper's alternative: an endpoint in the intersection of the robot's box and the next.
   const std::size_t j = std::min(from + 1, last);
-  const PlanarBox a = tube.boxes[from].state.head<2>();
-  const PlanarBox b = tube.boxes[j].state.head<2>();
-  const PlanarBox c = intersect(a, b);
+  const PlanarBox c = intersect(PlanarBox(tube.boxes[from].state.head<2>()),
+                                PlanarBox(tube.boxes[j].state.head<2>()));
   const std::array<double, 2> p1 =
       is_empty(c) ? planar_mid(tube.boxes[j]) : std::array<double, 2>{c(0).mid(), c(1).mid()};
   HermiteSpline s = make(p1, end_velocity(tube, from, j));
-  const bool ok = spline_inside(s, tube, from, j);
-  return SplinePlan{s, t0_s, from, j, true, ok};
+  const bool ok = spline_inside(s, tube, from, j, x.theta);
+  if (ok || intersection) return SplinePlan{s, t0_s, from, j, true, ok};
+  // Nothing passes: the lookahead spline, unchecked (the command's validation decides).
+  return SplinePlan{make(planar_mid(tube.boxes[far]), end_velocity(tube, from, far)),
+                    t0_s,
+                    from,
+                    far,
+                    false,
+                    false};
 }
 
 bool ReferencePlanner::spline_inside(const HermiteSpline& s, const Tube& tube, std::size_t lo,
-                                     std::size_t hi) const {
+                                     std::size_t hi, double theta_ref) const {
+  // The robot's box is the furthest one containing it: boxes behind it may hold the spline's start.
+  lo = lo > settings_.window_behind ? lo - settings_.window_behind : 0;
   const std::span<const TubeBox> window(tube.boxes.data() + lo, hi - lo + 1);
+  const CoverSettings cover{settings_.dims, settings_.cover_pieces};
+  const Interval th(theta_ref);
+  const Interval c = cos(th);
+  const Interval sn = sin(th);
   const int n = settings_.check_pieces;
   for (int k = 0; k < n; ++k) {
     // Each joint is the same double expression for both neighbours and the outer ends are exactly
     // 0 and the duration, so the pieces tile [0, duration].
     const double a = k == 0 ? 0.0 : s.duration() * k / n;
     const double b = k == n - 1 ? s.duration() : s.duration() * (k + 1) / n;
-    const auto e = s.enclose(Interval(a, std::max(a, b)));
-    PlanarBox p;
-    p << e[0], e[1];
-    if (!covered_by(p, window, settings_.cover_pieces)) return false;
+    const Interval piece(a, std::max(a, b));
+    const auto p = s.enclose(piece);
+    StateBox box;
+    box << p[0], p[1], Interval::entire();
+    if (settings_.dims == CoverDims::kPose) {
+      // Heading relative to theta_ref: no branch cut as long as the spline turns less than pi.
+      const auto d = s.enclose_velocity(piece);
+      box(2) = th + atan2(c * d[1] - sn * d[0], c * d[0] + sn * d[1]);
+    }
+    if (!covered_by(box, window, cover)) return false;
   }
   return true;
 }

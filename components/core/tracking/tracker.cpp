@@ -21,9 +21,14 @@ const StateBox& checked_goal(const StateBox& goal) {
   return goal;
 }
 
-const TrackerSettings& checked_settings(const TrackerSettings& s) {
+/// The validator's notion of "inside the tube" (pose or position) is the one authority: the
+/// locator and the spline check use the same.
+TrackerSettings checked_settings(const TrackerSettings& s) {
   check_tracker_settings(s);
-  return s;
+  TrackerSettings out = s;
+  out.locator.dims = s.validator.cover.dims;
+  out.reference.dims = s.validator.cover.dims;
+  return out;
 }
 
 }  // namespace
@@ -52,10 +57,10 @@ Tracker::Tracker(const TrackerSettings& settings, Tube tube, const StateBox& goa
     : settings_(checked_settings(settings)),
       tube_(std::move(checked_tube(tube))),
       goal_(checked_goal(goal)),
-      feedback_(settings.feedback),
-      planner_(settings.reference, settings.feedback),
-      locator_(settings.locator),
-      validator_(settings.validator) {}
+      feedback_(settings_.feedback),
+      planner_(settings_.reference, settings_.feedback),
+      locator_(settings_.locator),
+      validator_(settings_.validator) {}
 
 const Tracker::Sent* Tracker::in_force(double t, bool left_limit) const {
   // The latest command started at t (strictly before t for the left limit) and not yet expired.

@@ -32,6 +32,8 @@ struct TrackerSettings {
   double replan_distance_m = 0.06;
   double replan_remaining_s = 0.1;
 
+  /// validator.cover.dims decides what "inside the tube" means everywhere (the tracker copies it
+  /// into locator.dims and reference.dims).
   FeedbackSettings feedback;
   ReferenceSettings reference;
   LocatorSettings locator;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/plant/polyline_tube.hpp"
+#include "reference_setup.hpp"
 
 namespace vtt::plant {
 namespace {
@@ -55,6 +56,26 @@ TEST(ClosedLoop, StraightCorridorUniformDisturbance) {
 
 TEST(ClosedLoop, LShapedCorridorAdversarial) {
   run_many(l_shaped(), DisturbanceMode::kAdversarial, 5, 2);
+}
+
+TEST(ClosedLoop, ReferenceScenarioTube) {
+  const test::ReferenceSetup& ref = test::reference_setup();
+  ASSERT_EQ(ref.plan.status, planning::PlannerStatus::kSolved) << ref.plan.message;
+  const Tube& tube = ref.plan.tube;
+  std::printf("reference tube: %zu boxes\n", tube.boxes.size());
+  tracking::TrackerSettings ts;
+  tracking::apply_scenario(ref.scenario, ts);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 5; ++i) {
+    ClosedLoopSettings cs;
+    cs.mode = DisturbanceMode::kAdversarial;
+    cs.seed = 77 + static_cast<std::uint64_t>(i);
+    const Eigen::Vector3d x0 = start_state(rng);
+    const ClosedLoopResult r = run_closed_loop(ts, tube, ref.scenario.goal, x0, cs);
+    std::printf("ref run %d: %s\n", i, summary(r).c_str());
+    EXPECT_EQ(r.exits, 0U);
+    EXPECT_TRUE(r.arrived);
+  }
 }
 
 }  // namespace
