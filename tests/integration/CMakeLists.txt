@@ -1,2 +1,3 @@
 # tests for tests/integration
 add_subdirectory(launch)
+add_subdirectory(dds)

@@ -2,7 +2,9 @@
 // publishes make_sample<T>(0..N-1) on every requested type; a reader checks each received
 // sample against the same deterministic samples and reports events, then exits 0 once every
 // expectation given on the command line is met.
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -21,9 +23,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Probes = std::vector<std::unique_ptr<TypeProbe>>;
 
+// SIGINT/SIGTERM end every wait early, so the probe shuts down cleanly (as under ros2 launch).
+volatile std::sig_atomic_t g_stop = 0;  // NOLINT: written by the signal handler only
+void on_signal(int /*signal*/) { g_stop = 1; }
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
 bool wait_until(const Clock::time_point deadline, const auto& condition) {
   while (!condition()) {
-    if (Clock::now() >= deadline) return false;
+    if (Clock::now() >= deadline || g_stop != 0) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return true;
@@ -38,17 +48,18 @@ bool all(const Probes& probes, const auto& predicate) {
 
 int run_writer(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
   const auto start = Clock::now();
-  const auto timeout = start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(o.timeout_s));
+  const auto timeout = start + seconds(o.timeout_s);
   if (o.wait_incompatible) {
     const bool ok =
         wait_until(timeout, [&] { return all(probes, [](auto& p) { return p.satisfied(); }); });
+    // Stay for the linger time (or until a signal): the reader must still see this writer to
+    // report the incompatibility on its side too.
+    if (ok) wait_until(Clock::now() + seconds(o.linger_s), [] { return false; });
     log.line(ok ? "done" : "timeout");
     return ok ? 0 : 1;
   }
   if (o.wait_match_s > 0) {
-    const auto until = start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(o.wait_match_s));
+    const auto until = start + seconds(o.wait_match_s);
     if (!wait_until(until,
                     [&] { return all(probes, [](auto& p) { return p.matched_count() > 0; }); })) {
       log.line("timeout waiting for readers");
@@ -60,9 +71,8 @@ int run_writer(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
     std::this_thread::sleep_for(std::chrono::milliseconds(o.period_ms));
   }
   log.line("written");
-  const auto linger = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(o.linger_s));
-  // Readers leaving (matched count back to 0 after a match) end the linger early.
+  // Linger: a signal (the test, or a launcher) or all readers leaving ends it early.
+  const auto linger = Clock::now() + seconds(o.linger_s);
   wait_until(linger, [&] {
     return all(probes, [](auto& p) { return p.ever_matched() && p.matched_count() == 0; });
   });
@@ -71,8 +81,7 @@ int run_writer(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
 }
 
 int run_reader(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
-  const auto timeout = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(o.timeout_s));
+  const auto timeout = Clock::now() + seconds(o.timeout_s);
   const bool ok =
       wait_until(timeout, [&] { return all(probes, [](auto& p) { return p.satisfied(); }); });
   if (ok) std::this_thread::sleep_for(std::chrono::milliseconds(o.settle_ms));
@@ -102,6 +111,8 @@ int run(const ProbeOptions& o) {
 }  // namespace vtt::probe
 
 int main(int argc, char** argv) {
+  std::signal(SIGINT, vtt::probe::on_signal);
+  std::signal(SIGTERM, vtt::probe::on_signal);
   vtt::probe::ProbeOptions options;
   try {
     bool help = false;

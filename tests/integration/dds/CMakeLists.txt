@@ -1,0 +1,24 @@
+# Multi-process transport tests: dds_probe processes on both vendors, loopback only. Each test
+# binary uses its own DDS domain ids, so ctest -j runs them side by side.
+add_library(vtt_dds_probe_test_support STATIC probe_process.cpp probe_test_support.cpp)
+target_link_libraries(vtt_dds_probe_test_support PRIVATE vtt::warnings)
+target_include_directories(vtt_dds_probe_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vtt_dds_probe_test_support PUBLIC
+  VTT_DDS_PROBE="$<TARGET_FILE:dds_probe>" VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(vtt_dds_probe_test_support dds_probe)
+
+vtt_add_test(dds_interop_test
+  SOURCES dds_interop_test.cpp
+  LIBS vtt_dds_probe_test_support
+  LABELS integration dds slow
+  TIMEOUT 600)
+vtt_add_test(dds_qos_events_test
+  SOURCES dds_qos_events_test.cpp
+  LIBS vtt_dds_probe_test_support
+  LABELS integration dds slow
+  TIMEOUT 900)
+vtt_add_test(dds_shutdown_test
+  SOURCES dds_shutdown_test.cpp
+  LIBS vtt_dds_probe_test_support
+  LABELS integration dds
+  TIMEOUT 120)

@@ -1,0 +1,81 @@
+// Every transported message type, written by one process and read by another, on every pair of
+// vendors (real participants, loopback only). The reader compares each sample field by field
+// (operator==) with the deterministic sample the writer sent; any difference is a "nomatch".
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "probe_test_support.hpp"
+
+namespace vtt::test {
+namespace {
+
+using std::chrono::seconds;
+
+const std::vector<std::string> kTypes = {"PoseStamped",
+                                         "Twist",
+                                         "TwistStamped",
+                                         "Path",
+                                         "MarkerArray",
+                                         "DiagnosticArray",
+                                         "ParticipantEntitiesInfo",
+                                         "Tube",
+                                         "StateEnclosure",
+                                         "Command",
+                                         "StateStamped"};
+
+struct InteropCase {
+  VendorPair vendors;
+  int domain;
+};
+
+class Interop : public ::testing::TestWithParam<InteropCase> {};
+
+TEST_P(Interop, EveryTypeArrivesIdentical) {
+  const auto& [vendors, domain] = GetParam();
+  auto reader = start_probe(vendors.reader, domain,
+                            {"--role", "reader", "--type", "all", "--profile", "exchange",
+                             "--count", "3", "--timeout-s", "40"});
+  auto writer = start_probe(vendors.writer, domain,
+                            {"--role", "writer", "--type", "all", "--profile", "exchange",
+                             "--count", "3", "--wait-match-s", "30", "--linger-s", "40"});
+  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  for (const auto& type : kTypes) {
+    EXPECT_EQ(sample_indices(*reader, type), (std::vector<int>{0, 1, 2})) << type << "\n"
+                                                                          << reader->transcript();
+  }
+  EXPECT_TRUE(reader->lines_with({"nomatch"}).empty()) << reader->transcript();
+  EXPECT_TRUE(reader->lines_with({"error"}).empty()) << reader->transcript();
+}
+
+// A 2500-box tube (~330 KB, fragmented on the wire) in both directions: needs the raised socket
+// buffers on Fast DDS (dds-facts.md).
+TEST_P(Interop, LargeTubeArrivesIdentical) {
+  const auto& [vendors, domain] = GetParam();
+  const std::vector<std::string> tube = {"--type",        "Tube", "--profile", "exchange",
+                                         "--large-boxes", "2500", "--count",   "3"};
+  std::vector<std::string> r = {"--role", "reader", "--timeout-s", "40"};
+  r.insert(r.end(), tube.begin(), tube.end());
+  std::vector<std::string> w = {"--role",     "writer", "--wait-match-s", "30",
+                                "--linger-s", "40",     "--period-ms",    "20"};
+  w.insert(w.end(), tube.begin(), tube.end());
+  auto reader = start_probe(vendors.reader, domain + 50, r);
+  auto writer = start_probe(vendors.writer, domain + 50, w);
+  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  EXPECT_EQ(sample_indices(*reader, "Tube"), (std::vector<int>{0, 1, 2})) << reader->transcript();
+}
+
+// Distinct domain ids per case (and per test binary) keep parallel ctest runs apart.
+INSTANTIATE_TEST_SUITE_P(Vendors, Interop,
+                         ::testing::Values(InteropCase{{"fastdds", "cyclonedds"}, 110},
+                                           InteropCase{{"cyclonedds", "fastdds"}, 111},
+                                           InteropCase{{"fastdds", "fastdds"}, 112},
+                                           InteropCase{{"cyclonedds", "cyclonedds"}, 113}),
+                         [](const auto& info) { return pair_name(info.param.vendors); });
+
+}  // namespace
+}  // namespace vtt::test

@@ -1,0 +1,176 @@
+// QoS behaviour and events across processes and vendors: late joiner, deadline, incompatible
+// QoS, edge validation of malformed samples, a peer that dies. Real participants, loopback only;
+// each case has its own domain id so parallel ctest runs do not meet.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "probe_test_support.hpp"
+
+namespace vtt::test {
+namespace {
+
+using std::chrono::seconds;
+
+struct QosCase {
+  VendorPair vendors;
+  int domain;  // each test adds its own offset
+};
+
+class QosEvents : public ::testing::TestWithParam<QosCase> {};
+
+// Reliable + transient local, keep last 1: a reader that joins after five tubes were written
+// gets exactly the last one.
+TEST_P(QosEvents, LateJoinerGetsLastTube) {
+  const auto& [vendors, domain] = GetParam();
+  auto writer =
+      start_probe(vendors.writer, domain,
+                  {"--role", "writer", "--type", "Tube", "--profile", "last_tube", "--count", "5",
+                   "--period-ms", "5", "--wait-match-s", "0", "--linger-s", "40"});
+  ASSERT_TRUE(writer->wait_for_line(" written", seconds(30))) << writer->transcript();
+  auto reader = start_probe(vendors.reader, domain,
+                            {"--role", "reader", "--type", "Tube", "--profile", "last_tube",
+                             "--count", "1", "--settle-ms", "500", "--timeout-s", "30"});
+  EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
+  EXPECT_EQ(sample_indices(*reader, "Tube"), std::vector<int>{4}) << reader->transcript();
+  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+}
+
+// A 20 ms deadline: once the writer stops (it stays alive), the reader reports missed
+// deadlines, and the writer its offered deadline missed. The topic is volatile, so a reader may
+// legitimately miss the first samples sent while it was still synchronising with the writer:
+// 40 of the 50 are required.
+TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
+  const auto& [vendors, domain] = GetParam();
+  const int d = domain + 1;
+  auto reader =
+      start_probe(vendors.reader, d,
+                  {"--role", "reader", "--type", "StateEnclosure", "--profile", "deadline",
+                   "--count", "40", "--deadline-misses", "2", "--timeout-s", "40"});
+  auto writer = start_probe(
+      vendors.writer, d,
+      {"--role", "writer", "--type", "StateEnclosure", "--profile", "deadline", "--count", "50",
+       "--period-ms", "5", "--wait-match-s", "30", "--linger-s", "40"});
+  ASSERT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  const auto samples = reader->lines_with({" sample StateEnclosure "});
+  ASSERT_GE(samples.size(), 40U) << reader->transcript();
+  ASSERT_EQ(sample_indices(*reader, "StateEnclosure").back(), 49) << reader->transcript();
+  const double last_sample_ms = line_time_ms(samples.back());
+  std::vector<double> misses_after;
+  for (const auto& l : reader->lines_with({"deadline_missed"})) {
+    if (line_time_ms(l) > last_sample_ms) misses_after.push_back(line_time_ms(l));
+  }
+  ASSERT_GE(misses_after.size(), 2U) << reader->transcript();
+  const double gap_ms = misses_after.front() - last_sample_ms;
+  RecordProperty("first_miss_after_last_sample_ms", std::to_string(gap_ms));
+  std::printf("first deadline miss %.1f ms after the last sample (deadline 20 ms)\n", gap_ms);
+  // Generous margins around the nominal 20 ms (measured 19-23 ms): not a spurious early event,
+  // and not so late that it is no deadline at all, even on a loaded 2-core machine.
+  EXPECT_GT(gap_ms, 10.0) << reader->transcript();
+  EXPECT_LT(gap_ms, 1000.0) << reader->transcript();
+  EXPECT_FALSE(writer->lines_with({"offered_deadline_missed"}).empty()) << writer->transcript();
+}
+
+// A best-effort writer and a reliable reader never match; both sides say why.
+TEST_P(QosEvents, IncompatibleReliabilityReportedOnBothSides) {
+  const auto& [vendors, domain] = GetParam();
+  const int d = domain + 2;
+  auto reader = start_probe(vendors.reader, d,
+                            {"--role", "reader", "--type", "StateEnclosure", "--profile",
+                             "reliable", "--wait-incompatible", "--timeout-s", "30"});
+  auto writer =
+      start_probe(vendors.writer, d,
+                  {"--role", "writer", "--type", "StateEnclosure", "--profile", "best_effort",
+                   "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
+  EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
+  writer->interrupt();  // it stays (--linger-s) so that the reader could see it
+  EXPECT_EQ(writer->wait_exit(seconds(45)), 0) << writer->transcript();
+  EXPECT_FALSE(reader->lines_with({"incompatible_qos policy=RELIABILITY"}).empty())
+      << reader->transcript();
+  EXPECT_FALSE(writer->lines_with({"incompatible_qos policy=RELIABILITY"}).empty())
+      << writer->transcript();
+  EXPECT_TRUE(reader->lines_with({"matched", "current=1"}).empty()) << reader->transcript();
+}
+
+// A reader asking for a deadline the writer does not offer: DEADLINE is the reason.
+TEST_P(QosEvents, IncompatibleDeadlineReported) {
+  const auto& [vendors, domain] = GetParam();
+  const int d = domain + 3;
+  auto reader = start_probe(vendors.reader, d,
+                            {"--role", "reader", "--type", "Command", "--profile", "deadline",
+                             "--wait-incompatible", "--timeout-s", "30"});
+  auto writer = start_probe(vendors.writer, d,
+                            {"--role", "writer", "--type", "Command", "--profile", "reliable",
+                             "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
+  EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
+  writer->interrupt();  // it stays (--linger-s) so that the reader could see it
+  EXPECT_EQ(writer->wait_exit(seconds(45)), 0) << writer->transcript();
+  EXPECT_FALSE(reader->lines_with({"incompatible_qos policy=DEADLINE"}).empty())
+      << reader->transcript();
+  EXPECT_FALSE(writer->lines_with({"incompatible_qos policy=DEADLINE"}).empty())
+      << writer->transcript();
+}
+
+// Samples 1 (a NaN) and 2 (an inverted interval) are rejected at the reader's edge, counted and
+// reported with the field; samples 0 and 3 are delivered.
+TEST_P(QosEvents, MalformedSamplesRejectedAtTheEdge) {
+  const auto& [vendors, domain] = GetParam();
+  const int d = domain + 4;
+  const std::string types = "Tube,StateEnclosure,Command";
+  auto reader = start_probe(vendors.reader, d,
+                            {"--role", "reader", "--type", types, "--profile", "exchange",
+                             "--count", "2", "--rejects", "2", "--timeout-s", "40"});
+  auto writer =
+      start_probe(vendors.writer, d,
+                  {"--role", "writer", "--type", types, "--profile", "exchange", "--count", "4",
+                   "--corrupt", "nan,inverted", "--wait-match-s", "30", "--linger-s", "40"});
+  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  for (const std::string type : {"Tube", "StateEnclosure", "Command"}) {
+    EXPECT_EQ(sample_indices(*reader, type), (std::vector<int>{0, 3})) << type;
+    EXPECT_EQ(reader->lines_with({"event " + type + " rejected"}).size(), 2U) << type;
+    EXPECT_EQ(reader->lines_with({"event " + type + " rejected", "NaN"}).size(), 1U) << type;
+    EXPECT_EQ(reader->lines_with({"event " + type + " rejected", "lower"}).size(), 1U) << type;
+    EXPECT_EQ(reader->lines_with({"summary " + type + " accepted=2 rejected=2"}).size(), 1U)
+        << type << "\n"
+        << reader->transcript();
+  }
+}
+
+// SIGKILL the writer: the reader notices through liveliness (lease 200 ms), does not crash and
+// ends normally.
+TEST_P(QosEvents, DeadPeerIsReportedAndSurvived) {
+  const auto& [vendors, domain] = GetParam();
+  const int d = domain + 5;
+  auto reader = start_probe(vendors.reader, d,
+                            {"--role", "reader", "--type", "StateEnclosure", "--profile", "lease",
+                             "--count", "3", "--wait-liveliness-lost", "--timeout-s", "40"});
+  auto writer = start_probe(vendors.writer, d,
+                            {"--role", "writer", "--type", "StateEnclosure", "--profile", "lease",
+                             "--count", "3", "--wait-match-s", "30", "--linger-s", "60"});
+  ASSERT_TRUE(reader->wait_for_line("sample StateEnclosure index=2", seconds(40)))
+      << reader->transcript();
+  const auto killed = std::chrono::steady_clock::now();
+  writer->kill_now();
+  writer->wait_exit(seconds(10));
+  EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
+  const double noticed_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - killed).count();
+  std::printf("dead writer noticed and reader exited %.0f ms after SIGKILL (lease 200 ms)\n",
+              noticed_ms);
+  EXPECT_FALSE(reader->lines_with({"liveliness", "not_alive=1"}).empty()) << reader->transcript();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, QosEvents,
+                         ::testing::Values(QosCase{{"fastdds", "cyclonedds"}, 120},
+                                           QosCase{{"cyclonedds", "fastdds"}, 130},
+                                           QosCase{{"fastdds", "fastdds"}, 140},
+                                           QosCase{{"cyclonedds", "cyclonedds"}, 150}),
+                         [](const auto& info) { return pair_name(info.param.vendors); });
+
+}  // namespace
+}  // namespace vtt::test
