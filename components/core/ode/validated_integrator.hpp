@@ -6,6 +6,9 @@
 //
 //   vtt::DubinsCar car;
 //   vtt::IntegratorSettings settings;            // defaults: adaptive steps, order 12, TM order 3
+//   // A plant that redraws its disturbances within the horizon needs them time-varying:
+//   settings.time_varying_parameters = {vtt::DubinsCar::kSpeedDisturbance,
+//                                       vtt::DubinsCar::kTurnDisturbance};
 //   vtt::ValidatedIntegrator integrator(car, settings);   // records f once
 //   vtt::IVector x0(3), p(4);
 //   x0 << vtt::Interval(-0.1, 0.1), vtt::Interval(-0.1, 0.1), vtt::Interval(-0.05, 0.05);
