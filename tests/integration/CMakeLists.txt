@@ -1,3 +1,6 @@
 # tests for tests/integration
 add_subdirectory(launch)
 add_subdirectory(dds)
+if(TARGET vtt::plant_node)
+  add_subdirectory(plant)
+endif()
