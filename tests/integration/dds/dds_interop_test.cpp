@@ -39,7 +39,8 @@ TEST_P(Interop, EveryTypeArrivesIdentical) {
   auto writer = start_probe(vendors.writer, domain,
                             {"--role", "writer", "--type", "all", "--profile", "exchange",
                              "--count", "3", "--wait-match-s", "30", "--linger-s", "40"});
-  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
+                                               << writer->transcript();
   writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
   EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
   for (const auto& type : kTypes) {
@@ -63,7 +64,8 @@ TEST_P(Interop, LargeTubeArrivesIdentical) {
   w.insert(w.end(), tube.begin(), tube.end());
   auto reader = start_probe(vendors.reader, domain + 50, r);
   auto writer = start_probe(vendors.writer, domain + 50, w);
-  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
+                                               << writer->transcript();
   writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
   EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
   EXPECT_EQ(sample_indices(*reader, "Tube"), (std::vector<int>{0, 1, 2})) << reader->transcript();

@@ -38,9 +38,7 @@ TEST_P(QosEvents, LateJoinerGetsLastTube) {
 }
 
 // A 20 ms deadline: once the writer stops (it stays alive), the reader reports missed
-// deadlines, and the writer its offered deadline missed. The topic is volatile, so a reader may
-// legitimately miss the first samples sent while it was still synchronising with the writer:
-// 40 of the 50 are required.
+// deadlines, and the writer its offered deadline missed.
 TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
   const auto& [vendors, domain] = GetParam();
   const int d = domain + 1;
@@ -52,12 +50,12 @@ TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
       vendors.writer, d,
       {"--role", "writer", "--type", "StateEnclosure", "--profile", "deadline", "--count", "50",
        "--period-ms", "5", "--wait-match-s", "30", "--linger-s", "40"});
-  ASSERT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  ASSERT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
+                                               << writer->transcript();
   writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
   EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
   const auto samples = reader->lines_with({" sample StateEnclosure "});
-  ASSERT_GE(samples.size(), 40U) << reader->transcript();
-  ASSERT_EQ(sample_indices(*reader, "StateEnclosure").back(), 49) << reader->transcript();
+  ASSERT_EQ(samples.size(), 50U) << reader->transcript();
   const double last_sample_ms = line_time_ms(samples.back());
   std::vector<double> misses_after;
   for (const auto& l : reader->lines_with({"deadline_missed"})) {
@@ -100,8 +98,8 @@ TEST_P(QosEvents, IncompatibleDeadlineReported) {
   const auto& [vendors, domain] = GetParam();
   const int d = domain + 3;
   auto reader = start_probe(vendors.reader, d,
-                            {"--role", "reader", "--type", "Command", "--profile", "deadline",
-                             "--wait-incompatible", "--timeout-s", "30"});
+                            {"--role", "reader", "--type", "Command", "--profile",
+                             "deadline_volatile", "--wait-incompatible", "--timeout-s", "30"});
   auto writer = start_probe(vendors.writer, d,
                             {"--role", "writer", "--type", "Command", "--profile", "reliable",
                              "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
@@ -127,7 +125,8 @@ TEST_P(QosEvents, MalformedSamplesRejectedAtTheEdge) {
       start_probe(vendors.writer, d,
                   {"--role", "writer", "--type", types, "--profile", "exchange", "--count", "4",
                    "--corrupt", "nan,inverted", "--wait-match-s", "30", "--linger-s", "40"});
-  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript();
+  EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
+                                               << writer->transcript();
   writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
   EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
   for (const std::string type : {"Tube", "StateEnclosure", "Command"}) {
