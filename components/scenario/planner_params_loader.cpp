@@ -31,7 +31,7 @@ std::vector<double> candidates(const ConfigNode& node, std::string_view key, dou
 planning::BoxRrtParams planner_params(const ConfigNode& node, const ControlBounds& bounds) {
   node.expect_only({"seed", "max_iterations", "max_time_s", "edge_duration_s", "steps_per_edge",
                     "goal_bias", "speeds", "turn_rates", "heading_weight", "max_edge_attempts",
-                    "progress_every", "mode"});
+                    "progress_every", "mode", "enclosure"});
   planning::BoxRrtParams p;
   p.seed = node.optional<std::uint64_t>("seed", p.seed);
   p.max_iterations = node.optional<std::uint64_t>("max_iterations", p.max_iterations);
@@ -54,6 +54,16 @@ planning::BoxRrtParams planner_params(const ConfigNode& node, const ControlBound
   if (const std::optional<ConfigNode> m = node.find("mode")) {
     if (!parse_mode(m->as_string(), p.mode)) {
       m->fail("expected tracking_margin or open_loop, got \"" + m->as_string() + "\"");
+    }
+  }
+  if (const std::optional<ConfigNode> e = node.find("enclosure")) {
+    const std::string text = e->as_string();
+    if (text == "closed_form") {
+      p.enclosure = planning::EdgeEnclosure::kClosedForm;
+    } else if (text == "taylor_model") {
+      p.enclosure = planning::EdgeEnclosure::kTaylorModel;
+    } else {
+      e->fail("expected closed_form or taylor_model, got \"" + text + "\"");
     }
   }
   const double max_turn = std::fmax(std::fabs(bounds.u_min), std::fabs(bounds.u_max));

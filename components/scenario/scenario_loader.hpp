@@ -27,6 +27,7 @@
 ///     max_edge_attempts: 3
 ///     progress_every: 500
 ///     mode: tracking_margin                          # or open_loop
+///     enclosure: closed_form                         # or taylor_model (core/ode integrator)
 ///
 /// Where a value is wrong the error says file:line:column, the key path and what is wrong
 /// (vtt::config::ConfigError). A start in collision is NOT a load error: it is a planner status.

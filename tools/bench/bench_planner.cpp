@@ -16,13 +16,15 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: vtt_bench_planner [--scenario FILE] [--seeds N] [--first-seed S] [--json]\n"
-    "                         [--no-ompl] [--ompl-timeout S]\n"
+    "                         [--no-ompl] [--ompl-timeout S] [--enclosure "
+    "closed_form|taylor_model]\n"
     "  Plans the scenario (default: config/scenarios/reference.yaml of the source tree) once per\n"
     "  seed S..S+N-1 (default 1..20) with the box-RRT and with OMPL's geometric RRT on\n"
     "  DubinsStateSpace (turning radius v_max/u_max, obstacles grown by 0.1 m, run in a child\n"
     "  process because libompl's assertions abort now and then). Times are wall-clock\n"
     "  (steady_clock) of the search alone. --json prints one object per seed:\n"
-    "  {\"seed\", \"status\", \"plan_ms\", \"iterations\", \"boxes\", \"ompl_ms\", ...}.\n";
+    "  {\"seed\", \"status\", \"plan_ms\", \"iterations\", \"boxes\", \"ompl_ms\", ...}.\n"
+    "  --enclosure overrides the scenario's planner.enclosure (edge enclosure method).\n";
 
 struct Options {
   std::string scenario = std::string(VTT_SOURCE_DIR) + "/config/scenarios/reference.yaml";
@@ -30,6 +32,7 @@ struct Options {
   std::uint64_t first_seed = 1;
   bool json = false, ompl = true;
   double ompl_timeout_s = 10;
+  std::string enclosure;  // empty: the scenario's
 };
 
 struct Row {
@@ -61,6 +64,11 @@ Options parse(int argc, char** argv) {
       o.json = true;
     } else if (a == "--no-ompl") {
       o.ompl = false;
+    } else if (a == "--enclosure") {
+      o.enclosure = value();
+      if (o.enclosure != "closed_form" && o.enclosure != "taylor_model") {
+        throw std::invalid_argument("--enclosure: expected closed_form or taylor_model");
+      }
     } else if (a == "--ompl-timeout") {
       o.ompl_timeout_s = std::stod(value());
     } else {
@@ -160,8 +168,13 @@ void print_summary(const std::vector<Row>& rows, const Options& o) {
 
 int run(int argc, char** argv) {
   const Options o = parse(argc, argv);
-  const vtt::Scenario s = vtt::scenario::load_scenario(o.scenario);
-  run_seed(s, o.first_seed + 1000, Options{o.scenario, 1, 0, false, false, 0});  // warm-up
+  vtt::Scenario s = vtt::scenario::load_scenario(o.scenario);
+  if (o.enclosure == "taylor_model")
+    s.planner.enclosure = vtt::planning::EdgeEnclosure::kTaylorModel;
+  if (o.enclosure == "closed_form") s.planner.enclosure = vtt::planning::EdgeEnclosure::kClosedForm;
+  Options warm_up = o;
+  warm_up.ompl = false;
+  run_seed(s, o.first_seed + 1000, warm_up);  // warm-up: page faults, caches
   std::vector<Row> rows;
   if (!o.json) {
     std::printf("%6s %-9s %9s %6s %5s %5s %8s %8s %9s %-8s\n", "seed", "status", "plan_ms", "iters",

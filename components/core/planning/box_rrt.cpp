@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/planning/dubins_inclusion_propagator.hpp"
+#include "core/planning/integrator_edge_propagator.hpp"
 
 namespace vtt::planning {
 
@@ -56,9 +57,17 @@ PlanningProblem make_problem(const Scenario& scenario) {
 }
 
 BoxRrt make_box_rrt(const Scenario& scenario) {
+  std::shared_ptr<const EdgePropagator> propagator;
+  if (scenario.planner.enclosure == EdgeEnclosure::kTaylorModel) {
+    const BoxRrtParams& p = scenario.planner;
+    propagator = std::make_shared<IntegratorEdgePropagator>(
+        scenario.disturbance, p.edge_duration_s / std::max(p.steps_per_edge, 1));
+  } else {
+    propagator = std::make_shared<DubinsInclusionPropagator>(scenario.disturbance);
+  }
   return BoxRrt(make_problem(scenario), scenario.planner,
                 std::make_shared<BoxWorldValidityChecker>(scenario.workspace, scenario.obstacles),
-                std::make_shared<DubinsInclusionPropagator>(scenario.disturbance));
+                std::move(propagator));
 }
 
 TerminationCondition make_termination(const BoxRrtParams& params) {
@@ -271,7 +280,10 @@ PlanResult BoxRrt::solve(TerminationCondition termination, const ProgressCallbac
   }
   p.tree_size = tree_.size();
   p.best_distance_to_goal = solution ? 0.0 : best_distance_;
-  if (progress) progress(p);
+  // The final report, unless the periodic one just reported this very iteration count.
+  const bool just_reported = params_.progress_every > 0 && p.iterations > 0 &&
+                             p.iterations % params_.progress_every == 0 && !solution;
+  if (progress && !just_reported) progress(p);
   PlanResult result;
   if (solution) {
     result = build_result(solution->first, solution->second);

@@ -14,8 +14,15 @@ enum class NodeBoxMode {
   kOpenLoop,        ///< the end enclosure itself: one open-loop guarantee, boxes grow
 };
 
+/// Which validated enclosure make_box_rrt gives the planner for its edges.
+enum class EdgeEnclosure {
+  kClosedForm,   ///< DubinsInclusionPropagator: closed-form bounds, cheapest
+  kTaylorModel,  ///< IntegratorEdgePropagator: the general validated integrator (core/ode)
+};
+
 struct BoxRrtParams {
   NodeBoxMode mode = NodeBoxMode::kTrackingMargin;
+  EdgeEnclosure enclosure = EdgeEnclosure::kClosedForm;
   /// Seed of the planner's RNG: same seed, same problem and same params (iteration-bounded) give
   /// the same tube.
   std::uint64_t seed = 1;

@@ -98,7 +98,7 @@ TEST(BoxRrt, UnsolvableTimesOutWithProgress) {
                                      [&](const PlannerProgress& p) { seen.push_back(p); });
   EXPECT_EQ(r.status, PlannerStatus::kTimeout);
   EXPECT_NE(r.message.find("3000 iterations"), std::string::npos) << r.message;
-  ASSERT_EQ(seen.size(), 4U);  // every 1000 iterations and once at the end
+  ASSERT_EQ(seen.size(), 3U);  // every 1000 iterations (the last one is also the end)
   EXPECT_EQ(seen[0].iterations, 1000U);
   EXPECT_EQ(seen.back().iterations, 3000U);
   EXPECT_GT(seen.back().tree_size, 10U);

@@ -132,6 +132,30 @@ TEST(ReferenceValidation, TwentySeedsProvedAndMonteCarloClean) {
               mc.escapes);
 }
 
+TEST(ReferenceValidation, TaylorModelEnclosureTubesProvedAndMonteCarloClean) {
+  // The same certificate built with the general validated integrator (core/ode, disturbances
+  // time-varying) instead of the closed form: an independent enclosure method, same checks.
+  MonteCarlo mc{std::mt19937_64(5), 0.02, 0.02};
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Scenario s = with_seed(seed);
+    s.planner.enclosure = EdgeEnclosure::kTaylorModel;
+    BoxRrt planner = make_box_rrt(s);
+    const PlanResult r = planner.solve(make_termination(s.planner));
+    ASSERT_EQ(r.status, PlannerStatus::kSolved) << "seed " << seed << ": " << r.message;
+    EXPECT_EQ(independent_violations(r, s), 0) << "seed " << seed;
+    for (std::size_t i = 0; i < r.edges.size(); ++i) {
+      const bool next = i + 1 == r.edges.size() || r.edges[i + 1].chained;
+      for (int run = 0; run < 10; ++run) {
+        Vec3L x = mc.sample(r.edges[i].start_box);
+        mc.run_edge(r.edges[i], r.tube.boxes, x, run % 2 == 0, next);
+      }
+    }
+  }
+  std::printf("taylor model, 5 seeds: %lld checks, %lld escapes\n", mc.checks, mc.escapes);
+  EXPECT_EQ(mc.escapes, 0);
+  EXPECT_GT(mc.checks, 10000);
+}
+
 TEST(ReferenceValidation, OpenLoopTubesHoldEndToEnd) {
   // kOpenLoop: every edge chains, so runs from the initial box under the recorded controls must
   // stay in the tube from start to goal. The open-loop boxes grow with the path (about 0.3 m per

@@ -1,0 +1,11 @@
+# The planner process: the node logic in a library (tests drive it with a recording publisher),
+# the DDS publisher, and a main of a few lines.
+vtt_add_library(planner_node
+  SOURCES
+    dds_plan_publisher.cpp
+    plan_messages.cpp
+    planner_node.cpp
+    planner_settings.cpp
+  PUBLIC_LIBS vtt::planning vtt::scenario vtt::dds vtt::config)
+
+vtt_add_executable(vtt_planner SOURCES main.cpp LIBS vtt::planner_node)

@@ -1,0 +1,31 @@
+#pragma once
+/// PlanPublisher over the vendor-neutral DDS transport: /vtt/tube with QoS profile "tube"
+/// (reliable, transient local, depth 1), /vtt/planner/markers with "markers", /diagnostics with
+/// "status" (config/qos/vtt.yaml).
+#include "dds/transport/participant.hpp"
+#include "dds/transport/qos_profiles.hpp"
+#include "planner/plan_publisher.hpp"
+
+namespace vtt::planner_node {
+
+class DdsPlanPublisher final : public PlanPublisher {
+ public:
+  /// Creates the participant and the writers. Throws std::runtime_error when DDS refuses,
+  /// std::out_of_range when a QoS profile is missing from `qos`.
+  DdsPlanPublisher(const dds::ParticipantOptions& options, const dds::QosProfiles& qos);
+
+  void publish_tube(const msg::Tube& tube) override { tube_.write(tube); }
+  void publish_markers(const msg::MarkerArray& markers) override { markers_.write(markers); }
+  void publish_status(const msg::DiagnosticArray& status) override { status_.write(status); }
+
+  /// Readers matched on the tube topic (for logs).
+  int tube_readers() const { return tube_.matched_count(); }
+
+ private:
+  dds::Participant participant_;
+  dds::Writer<msg::Tube> tube_;
+  dds::Writer<msg::MarkerArray> markers_;
+  dds::Writer<msg::DiagnosticArray> status_;
+};
+
+}  // namespace vtt::planner_node

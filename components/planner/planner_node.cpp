@@ -1,0 +1,115 @@
+#include "planner/planner_node.hpp"
+
+#include <chrono>
+#include <ostream>
+#include <thread>
+#include <utility>
+
+#include "core/planning/box_rrt.hpp"
+#include "core/planning/tube_check.hpp"
+#include "planner/plan_messages.hpp"
+#include "scenario/tube_file.hpp"
+
+namespace vtt::planner_node {
+
+PlannerNode::PlannerNode(PlannerSettings settings, Scenario scenario, std::string node_name,
+                         PlanPublisher* publisher)
+    : settings_(std::move(settings)),
+      scenario_(std::move(scenario)),
+      node_name_(std::move(node_name)),
+      publisher_(publisher) {
+  if (settings_.seed) scenario_.planner.seed = *settings_.seed;
+  if (settings_.max_time_s) scenario_.planner.max_time_s = *settings_.max_time_s;
+  if (settings_.max_iterations) scenario_.planner.max_iterations = *settings_.max_iterations;
+}
+
+void PlannerNode::publish_status(const std::string& state,
+                                 const planning::PlannerProgress& progress) {
+  if (publisher_ == nullptr) return;
+  publisher_->publish_status(status_message(node_name_, state, progress, result_.tube.boxes.size(),
+                                            result_.tube.plan_id, plan_ms_, result_.message,
+                                            now_time()));
+}
+
+bool PlannerNode::check(std::ostream& err) {
+  const planning::BoxWorldValidityChecker checker(scenario_.workspace, scenario_.obstacles);
+  const std::vector<std::string> issues =
+      planning::check_tube(result_.tube, checker, scenario_.initial, scenario_.goal);
+  if (issues.empty()) return true;
+  for (const std::string& issue : issues) err << "planner: tube check failed: " << issue << '\n';
+  result_.status = planning::PlannerStatus::kTimeout;  // not a usable tube: never publish it
+  result_.message = "the tube failed its independent check (" + issues.front() + ")";
+  return false;
+}
+
+void PlannerNode::report_failure(std::ostream& err) {
+  err << "planner: no tube: " << planning::to_string(result_.status) << ": " << result_.message
+      << '\n';
+  publish_status(std::string(planning::to_string(result_.status)), result_.progress);
+}
+
+const planning::PlanResult& PlannerNode::plan(std::ostream& out, std::ostream& err) {
+  const msg::Time start_stamp = now_time();
+  if (publisher_ != nullptr) {
+    publisher_->publish_markers(scene_markers(scenario_, Tube{}, start_stamp, settings_.frame_id));
+  }
+  out << "planner: scenario '" << scenario_.name << "', seed " << scenario_.planner.seed
+      << ", at most " << scenario_.planner.max_iterations << " iterations / "
+      << scenario_.planner.max_time_s << " s\n";
+  planning::BoxRrt planner = planning::make_box_rrt(scenario_);
+  const auto t0 = std::chrono::steady_clock::now();
+  result_ = planner.solve(
+      planning::make_termination(scenario_.planner), [&](const planning::PlannerProgress& p) {
+        out << "planner: " << p.iterations << " iterations, tree " << p.tree_size << " nodes, best "
+            << p.best_distance_to_goal << " m from the goal\n";
+        publish_status("planning", p);
+      });
+  plan_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (result_.status != planning::PlannerStatus::kSolved || !check(err)) {
+    report_failure(err);
+    return result_;
+  }
+  const msg::Time stamp = now_time();
+  result_.tube.plan_id = (static_cast<std::uint64_t>(stamp.sec) << 32) | stamp.nanosec;
+  out << "planner: solved in " << plan_ms_ << " ms: " << result_.tube.boxes.size() << " boxes over "
+      << result_.tube.boxes.back().time.upper() << " s, " << result_.edges.size()
+      << " edges, plan_id " << result_.tube.plan_id << '\n';
+  if (!settings_.save_tube.empty()) {
+    scenario::write_tube_file(settings_.save_tube, scenario::make_tube_file(scenario_, result_));
+    out << "planner: tube written to " << settings_.save_tube << '\n';
+  }
+  if (publisher_ != nullptr) {
+    publisher_->publish_tube(tube_message(scenario_, result_.tube, stamp, settings_.frame_id));
+    publisher_->publish_markers(scene_markers(scenario_, result_.tube, stamp, settings_.frame_id));
+    publish_status("solved", result_.progress);
+  }
+  return result_;
+}
+
+int PlannerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
+  plan(out, err);
+  const bool solved = result_.status == planning::PlannerStatus::kSolved;
+  if (publisher_ == nullptr) return solved ? kExitTube : kExitNoTube;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  // A failed plan stays up briefly so that status readers get the error; a tube stays up until
+  // shutdown (transient local: the writer must be alive for late joiners) or exit_after_s.
+  const double linger_s = solved ? settings_.exit_after_s : 0.5;
+  auto next_status = start;
+  while (!stop.load()) {
+    const auto now = Clock::now();
+    if (linger_s > 0 && now - start >= std::chrono::duration<double>(linger_s)) break;
+    if (now >= next_status) {
+      publish_status(solved ? "solved" : std::string(planning::to_string(result_.status)),
+                     result_.progress);
+      next_status = now + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(settings_.status_period_s));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (solved) out << "planner: shutting down\n";
+  return solved ? kExitTube : kExitNoTube;
+}
+
+}  // namespace vtt::planner_node

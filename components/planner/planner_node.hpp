@@ -1,0 +1,54 @@
+#pragma once
+/// The planner process's logic: plan the scenario with the box-RRT (progress on `out`), check
+/// the tube independently (check_tube), save it, publish tube, rviz scene and status, then stay
+/// alive so that late joiners get the transient-local tube.
+#include <atomic>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "core/planning/plan.hpp"
+#include "core/scenario/scenario.hpp"
+#include "planner/plan_publisher.hpp"
+#include "planner/planner_settings.hpp"
+
+namespace vtt::planner_node {
+
+/// Exit statuses of run(): a tube was published (and shutdown was requested or exit_after_s
+/// passed), or no tube (any non-solved planner status, or a tube that failed its check).
+inline constexpr int kExitTube = 0;
+inline constexpr int kExitNoTube = 1;
+
+class PlannerNode {
+ public:
+  /// `publisher` may be null (dry run: nothing is published). The settings' seed, max_time_s
+  /// and max_iterations override the scenario's planner parameters.
+  PlannerNode(PlannerSettings settings, Scenario scenario, std::string node_name,
+              PlanPublisher* publisher);
+
+  /// Plans once, then checks, saves and publishes; returns the result (status kSolved only if
+  /// the tube also passed check_tube). Messages go to `out`, problems to `err`.
+  const planning::PlanResult& plan(std::ostream& out, std::ostream& err);
+
+  /// plan(), then (solved, not a dry run) republishes the status every status_period_s until
+  /// `stop` or exit_after_s. Returns kExitTube or kExitNoTube.
+  int run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
+
+  const Scenario& scenario() const { return scenario_; }
+  const planning::PlanResult& result() const { return result_; }
+  double plan_ms() const { return plan_ms_; }
+
+ private:
+  void publish_status(const std::string& state, const planning::PlannerProgress& progress);
+  bool check(std::ostream& err);
+  void report_failure(std::ostream& err);
+
+  PlannerSettings settings_;
+  Scenario scenario_;
+  std::string node_name_;
+  PlanPublisher* publisher_;
+  planning::PlanResult result_;
+  double plan_ms_ = 0;
+};
+
+}  // namespace vtt::planner_node

@@ -1,0 +1,29 @@
+#pragma once
+/// The planner's topics (ROS names; the DDS topic is "rt" + name) and the keys of its status.
+///  - /vtt/tube              vtt_msgs/Tube (QoS "tube": reliable, transient local, depth 1): the
+///                           plan, so a late or restarted tracker still gets it
+///  - /vtt/planner/markers   visualization_msgs/MarkerArray (QoS "markers"): workspace, obstacles
+///                           (red), goal (blue), initial box (grey), tube boxes (black) and
+///                           their centres (green), in frame_id
+///  - /diagnostics           diagnostic_msgs/DiagnosticArray, one status named after the node
+///                           ("/planner") with the keys below
+#include <string_view>
+
+namespace vtt::planner_node {
+
+inline constexpr std::string_view kTubeTopic = "/vtt/tube";
+inline constexpr std::string_view kMarkersTopic = "/vtt/planner/markers";
+inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
+
+namespace status_key {
+inline constexpr std::string_view kState = "state";  ///< planning | solved | <status name>
+inline constexpr std::string_view kIterations = "iterations";
+inline constexpr std::string_view kTreeSize = "tree_size";
+inline constexpr std::string_view kBestDistance = "best_distance_to_goal_m";
+inline constexpr std::string_view kBoxes = "tube_boxes";
+inline constexpr std::string_view kPlanId = "plan_id";
+inline constexpr std::string_view kPlanMs = "plan_ms";
+inline constexpr std::string_view kMessage = "message";
+}  // namespace status_key
+
+}  // namespace vtt::planner_node

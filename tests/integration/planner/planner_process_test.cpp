@@ -1,0 +1,127 @@
+// vtt_planner as a real process: exit statuses and messages for the shipped scenarios, a bad
+// file, and, on both vendors, a late-joining reader that still gets the transient-local tube.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "../launch/launcher_process.hpp"
+#include "../launch/temp_dir.hpp"
+#include "core/planning/tube_check.hpp"
+#include "dds/transport/participant.hpp"
+#include "dds/transport/qos_profiles.hpp"
+#include "scenario/scenario_loader.hpp"
+#include "scenario/tube_file.hpp"
+
+namespace vtt::planner_node {
+namespace {
+
+using launch::testing::LauncherProcess;
+using launch::testing::TempDir;
+
+const std::string kSource = VTT_SOURCE_DIR;
+std::string scenario(const std::string& name) {
+  return kSource + "/config/scenarios/" + name + ".yaml";
+}
+
+std::unique_ptr<LauncherProcess> planner(std::vector<std::string> args) {
+  args.insert(args.end(), {"--ros-args", "--params-file", kSource + "/config/planner.yaml"});
+  return std::make_unique<LauncherProcess>(VTT_PLANNER_EXE, args);
+}
+
+TEST(PlannerProcess, DryRunSolvesTheReferenceAndSavesACheckedTube) {
+  TempDir dir;
+  const std::string file = dir.file("tube.yaml");
+  auto p = planner({"--dry-run", "--scenario", scenario("reference"), "--save-tube", file});
+  EXPECT_EQ(p->wait(60), 0) << p->err();
+  EXPECT_NE(p->out().find("solved in"), std::string::npos) << p->out();
+  EXPECT_NE(p->out().find("iterations, tree"), std::string::npos) << "no progress: " << p->out();
+  const scenario::TubeFile f = scenario::read_tube_file(file);
+  const Scenario s = scenario::load_scenario(scenario("reference"));
+  const planning::BoxWorldValidityChecker checker(s.workspace, s.obstacles);
+  const std::vector<std::string> issues = planning::check_tube(f.tube, checker, s.initial, s.goal);
+  EXPECT_TRUE(issues.empty()) << issues.front();
+}
+
+TEST(PlannerProcess, NoTubeExitsOneAndSaysWhy) {
+  struct Case {
+    const char* name;
+    const char* why;
+  };
+  for (const Case& c : {Case{"unsolvable", "no tube: timeout"},
+                        Case{"start_in_collision", "no tube: start_in_collision"}}) {
+    auto p = planner({"--dry-run", "--scenario", scenario(c.name)});
+    EXPECT_EQ(p->wait(120), 1) << c.name << ": " << p->err();
+    EXPECT_NE(p->err().find(c.why), std::string::npos) << c.name << ": " << p->err();
+  }
+}
+
+TEST(PlannerProcess, BadInputExitsTwoWithFileAndLine) {
+  TempDir dir;
+  const std::string bad = dir.write("bad.yaml", "name: x\nworkspace: {x: [0, 10], y: [0]}\n");
+  auto p = planner({"--dry-run", "--scenario", bad});
+  EXPECT_EQ(p->wait(30), 2);
+  EXPECT_NE(p->err().find("bad.yaml:2:"), std::string::npos) << p->err();
+  auto q = planner({"--bogus"});
+  EXPECT_EQ(q->wait(30), 2);
+  EXPECT_NE(q->err().find("--bogus"), std::string::npos) << q->err();
+  auto h = std::make_unique<LauncherProcess>(VTT_PLANNER_EXE, std::vector<std::string>{"--help"});
+  EXPECT_EQ(h->wait(30), 0);
+  EXPECT_NE(h->out().find("Usage: vtt_planner"), std::string::npos);
+  EXPECT_NE(h->out().find("exit_after_s"), std::string::npos);
+}
+
+class PlannerOverDds : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+
+TEST_P(PlannerOverDds, LateJoinerGetsTheTubeAndSigintExitsZero) {
+  const auto [vendor, domain] = GetParam();
+  const std::string xml = kSource + "/config/dds/loopback.{vendor}.xml";
+  TempDir dir;
+  const std::string file = dir.file("tube.yaml");
+  auto p = planner({"--dds", vendor, "--domain", std::to_string(domain), "--dds-config", xml,
+                    "--save-tube", file});
+  ASSERT_TRUE(p->wait_for("solved in", 60)) << p->err();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // published before we join
+  dds::ParticipantOptions options;
+  options.vendor = dds::parse_vendor(vendor);
+  options.domain_id = domain;
+  options.node_name = "planner_test";
+  options.config_file = xml;
+  dds::Participant participant(options);
+  const dds::QosProfiles qos = dds::load_qos_profiles(kSource + "/config/qos/vtt.yaml");
+  std::mutex m;
+  std::vector<msg::Tube> got;
+  auto reader = participant.create_reader<msg::Tube>(
+      "/vtt/tube", qos.at("tube"), [&](const msg::Tube& t, const dds::SampleInfo&) {
+        const std::lock_guard<std::mutex> lock(m);
+        got.push_back(t);
+      });
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  for (;;) {
+    {
+      const std::lock_guard<std::mutex> lock(m);
+      if (!got.empty() || std::chrono::steady_clock::now() > until) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const scenario::TubeFile f = scenario::read_tube_file(file);
+  {
+    const std::lock_guard<std::mutex> lock(m);
+    ASSERT_EQ(got.size(), 1U) << "late joiner got no tube; planner: " << p->err();
+    ASSERT_EQ(got[0].boxes.size(), f.tube.boxes.size());
+    EXPECT_EQ(got[0].boxes.back().state.x.upper, f.tube.boxes.back().state(0).upper());
+    EXPECT_EQ(got[0].plan_id, f.tube.plan_id);
+  }
+  p->signal(SIGINT);
+  EXPECT_EQ(p->wait(30), 0) << p->err();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, PlannerOverDds,
+                         ::testing::Values(std::make_pair("cyclonedds", 71),
+                                           std::make_pair("fastdds", 72)));
+
+}  // namespace
+}  // namespace vtt::planner_node
