@@ -13,4 +13,9 @@ if(VTT_BUILD_BENCHMARKS)
     LIBS vtt::scenario ${VTT_OMPL_LIBRARY})
   target_include_directories(vtt_bench_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
   target_compile_definitions(vtt_bench_planner PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # tracker benchmark (issue 5): control-cycle time over closed-loop runs on the reference tube
+  vtt_add_executable(vtt_bench_tracker
+    SOURCES bench_tracker.cpp
+    LIBS vtt::closed_loop vtt::scenario)
+  target_compile_definitions(vtt_bench_tracker PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

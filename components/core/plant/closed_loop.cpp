@@ -67,7 +67,8 @@ std::string summary(const ClosedLoopResult& r) {
   for (auto c : r.counters.commands_by_level) os << ' ' << c;
   os << " replans " << r.counters.replans << " spline_check_failures "
      << r.counters.spline_check_failures << " prefix_failures " << r.counters.prefix_failures
-     << " lost " << r.counters.lost << " rejected " << r.rejected_commands;
+     << " lost " << r.counters.lost << " model_violations " << r.counters.model_violations
+     << " rejected " << r.rejected_commands;
   return os.str();
 }
 

@@ -87,11 +87,29 @@ SplinePlan ReferencePlanner::plan(const Tube& tube, std::size_t from, const Flat
   };
   const std::size_t far = lookahead_target(tube, from, x.z);
   if (!intersection) {
-    // The furthest endpoint whose spline is consistent with the tube.
+    // The furthest endpoint whose spline is consistent with the tube: first the box midpoint (the
+    // paper's choice), then the midpoint shifted across the tube's direction by half and by all of
+    // the robot's lateral offset (kept inside the box), so that a robot off the centre line is not
+    // forced into an S-curve that the tube's heading margin cannot hold.
     for (std::size_t j = far;; --j) {
-      HermiteSpline s = make(planar_mid(tube.boxes[j]), end_velocity(tube, from, j));
-      if (spline_inside(s, tube, from, j, x.theta))
-        return SplinePlan{s, t0_s, from, j, false, true};
+      const std::array<double, 2> m1 = end_velocity(tube, from, j);
+      const std::array<double, 2> mid = planar_mid(tube.boxes[j]);
+      const double speed = std::hypot(m1[0], m1[1]);
+      const std::array<double, 2> n = speed > 0.0
+                                          ? std::array<double, 2>{-m1[1] / speed, m1[0] / speed}
+                                          : std::array<double, 2>{0.0, 0.0};
+      const double offset = (x.z[0] - mid[0]) * n[0] + (x.z[1] - mid[1]) * n[1];
+      for (double f : {0.0, 0.5, 1.0}) {
+        const std::array<double, 2> p1 = {
+            std::clamp(mid[0] + f * offset * n[0], tube.boxes[j].state(0).lower(),
+                       tube.boxes[j].state(0).upper()),
+            std::clamp(mid[1] + f * offset * n[1], tube.boxes[j].state(1).lower(),
+                       tube.boxes[j].state(1).upper())};
+        HermiteSpline s = make(p1, m1);
+        if (spline_inside(s, tube, from, j, x.theta)) {
+          return SplinePlan{s, t0_s, from, j, false, true};
+        }
+      }
       if (j <= from + 1) break;
     }
   }

@@ -49,6 +49,10 @@ const char* to_string(CycleStatus s) noexcept {
       return "prefix_invalid";
     case CycleStatus::kLost:
       return "lost";
+    case CycleStatus::kModelViolation:
+      return "model_violation";
+    case CycleStatus::kHalted:
+      return "halted";
   }
   return "unknown";
 }
@@ -143,6 +147,7 @@ bool Tracker::try_command(const StateBox& e, double t_s, double v, double u, dou
   c.horizon_s = horizon;
   c.target_box = target;
   c.level = level;
+  candidate_enclosure_ = check_.steps;  // absolute times, exactly as validated (for the monitor)
   c.enclosure.reserve(check_.steps.size());
   for (const TimedStateBox& s : check_.steps) c.enclosure.push_back({s.time - t_s, s.box});
   report.command = std::move(c);
@@ -184,8 +189,18 @@ void Tracker::record(CycleReport& report) {
   const TrackerCommand& c = *report.command;
   // A new command supersedes everything scheduled at or after its start (as in the plant).
   std::erase_if(sent_, [&](const Sent& s) { return s.start_s >= c.start_s; });
-  sent_.push_back({c.v, c.u, c.start_s, c.horizon_s});
+  sent_.push_back({c.v, c.u, c.start_s, c.horizon_s, std::move(candidate_enclosure_)});
   if (sent_.size() > kSentHistory) sent_.erase(sent_.begin());
+}
+
+bool Tracker::contradicts_enclosure(const StateBox& pose, double t_p) const {
+  const Sent* c = in_force(t_p, false);
+  if (c == nullptr) return false;
+  for (const TimedStateBox& b : c->enclosure) {
+    // Only a step whose time interval surely contains t_p gives a valid claim about x(t_p).
+    if (b.time.lower() <= t_p && t_p <= b.time.upper()) return is_empty(intersect(pose, b.box));
+  }
+  return false;
 }
 
 void Tracker::command_not_sent() {
@@ -201,8 +216,22 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
   }
   ++counters_.cycles;
   CycleReport report;
-  if (arrived_) {
-    report.status = CycleStatus::kFinished;
+  if (arrived_ || halted_) {
+    report.status = arrived_ ? CycleStatus::kFinished : CycleStatus::kHalted;
+    return report;
+  }
+  if (contradicts_enclosure(pose, pose_time_s)) {
+    ++counters_.model_violations;
+    halted_ = true;
+    report.reason = "pose disjoint from the validated enclosure: the plant is outside the model";
+    StateBox e;
+    // Best effort: a stop validated from the measured pose under the declared model.
+    if (validate_prefix(pose, pose_time_s, start_s, e)) {
+      try_command(e, start_s, 0.0, 0.0, settings_.stop_horizon_s, locator_.current(),
+                  FallbackLevel::kSafeStop, report);
+    }
+    report.status = CycleStatus::kModelViolation;
+    record(report);
     return report;
   }
   StateBox e;

@@ -26,6 +26,9 @@
 ///   then the shorter horizons, level 3 a safe stop (v = u = 0) from t_s. If even the stop cannot
 ///   be validated, nothing is sent: the command in force was validated up to its own horizon end
 ///   and is followed by the plant's brake, so the robot stays in the tube (status kHolding).
+///  Monitor: a pose that is disjoint from the validated enclosure of the command in force at its
+///  time proves that the plant is outside the declared model (the true state lies in both if the
+///  model holds). The tracker then tries one safe stop and halts: no validation can be trusted.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -64,13 +67,16 @@ struct TrackerCommand {
 };
 
 enum class CycleStatus {
-  kTracking,       ///< a moving command (levels 0-2) was validated
-  kStopped,        ///< a safe stop (level 3) was validated
-  kArrived,        ///< the enclosure at t_s is inside the goal; a validated stop was issued
-  kFinished,       ///< arrived in an earlier cycle; nothing to do
-  kHolding,        ///< nothing could be validated; nothing sent (the command in force ends safely)
-  kPrefixInvalid,  ///< the pose under the commands in force is not proved inside the tube
-  kLost,           ///< the enclosure at t_s is in no tube box of the search window
+  kTracking,        ///< a moving command (levels 0-2) was validated
+  kStopped,         ///< a safe stop (level 3) was validated
+  kArrived,         ///< the enclosure at t_s is inside the goal; a validated stop was issued
+  kFinished,        ///< arrived in an earlier cycle; nothing to do
+  kHolding,         ///< nothing could be validated; nothing sent (the command in force ends safely)
+  kPrefixInvalid,   ///< the pose under the commands in force is not proved inside the tube
+  kLost,            ///< the enclosure at t_s is in no tube box of the search window
+  kModelViolation,  ///< the pose contradicts the validated enclosure: the declared disturbance or
+                    ///< sensor bounds do not hold; a safe stop was attempted, tracking is halted
+  kHalted,          ///< halted after a model violation; nothing is sent
 };
 const char* to_string(CycleStatus s) noexcept;
 
@@ -94,6 +100,9 @@ struct TrackerCounters {
   std::uint64_t replans = 0;
   std::uint64_t prefix_failures = 0;
   std::uint64_t lost = 0;
+  /// Poses disjoint from the validated enclosure of the command in force at their time: proof
+  /// that the plant left the declared model (disturbance beyond its bounds, or a lying sensor).
+  std::uint64_t model_violations = 0;
 };
 
 class Tracker {
@@ -114,6 +123,8 @@ class Tracker {
   std::optional<std::string> replace_tube(Tube tube, const StateBox& goal, const StateBox& current);
 
   bool arrived() const noexcept { return arrived_; }
+  /// True after a model violation (see CycleStatus::kModelViolation).
+  bool halted() const noexcept { return halted_; }
   const Tube& tube() const noexcept { return tube_; }
   const StateBox& goal() const noexcept { return goal_; }
   const TrackerCounters& counters() const noexcept { return counters_; }
@@ -123,6 +134,7 @@ class Tracker {
  private:
   struct Sent {
     double v, u, start_s, horizon_s;
+    std::vector<TimedStateBox> enclosure;  // absolute times
   };
 
   bool validate_prefix(const StateBox& pose, double t_p, double t_s, StateBox& at_start);
@@ -135,6 +147,7 @@ class Tracker {
                   bool with_full, FallbackLevel first, CycleReport& report);
   bool needs_replan(const FlatState& x, double t_s, std::size_t box) const;
   void record(CycleReport& report);
+  bool contradicts_enclosure(const StateBox& pose, double t_p) const;
 
   TrackerSettings settings_;
   Tube tube_;
@@ -147,9 +160,11 @@ class Tracker {
   std::vector<Sent> sent_;  // the last few commands, by start time
   std::vector<Segment> prefix_;
   SegmentCheck check_;
+  std::vector<TimedStateBox> candidate_enclosure_;  // of the command being returned
   TrackerCounters counters_;
   std::uint64_t next_seq_ = 1;
   bool arrived_ = false;
+  bool halted_ = false;
 };
 
 }  // namespace vtt::tracking

@@ -1,11 +1,9 @@
-// Closed loop without DDS: the core tracker against the simulated Dubins car (quick versions).
-#include "core/plant/closed_loop.hpp"
-
+// Closed loop without DDS: the core tracker against the simulated Dubins car, quick versions
+// (8 starts on each hand-made tube, 20 plus the 8 start-box corners on the reference tube; the
+// 1000-start run on the reference tube is closed_loop_slow_test.cpp).
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
-
+#include "closed_loop_cases.hpp"
 #include "core/plant/polyline_tube.hpp"
 #include "reference_setup.hpp"
 
@@ -24,57 +22,45 @@ PolylineTubeSpec l_shaped() {
   return s;
 }
 
-/// Start states in the reference scenario's start box.
-Eigen::Vector3d start_state(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> xy(0.9, 1.1), th(M_PI / 2 - 0.05, M_PI / 2 + 0.05);
-  return {xy(rng), xy(rng), th(rng)};
-}
-
-void run_many(const PolylineTubeSpec& spec, DisturbanceMode mode, int runs, std::uint64_t seed) {
-  const Tube tube = make_polyline_tube(spec);
-  const StateBox goal = goal_at_end(spec, 0.25);
-  const tracking::TrackerSettings ts;
+void run_starts(const tracking::TrackerSettings& ts, const Tube& tube, const StateBox& goal,
+                int runs, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   for (int i = 0; i < runs; ++i) {
     ClosedLoopSettings cs;
-    cs.mode = mode;
+    cs.mode = test::mode_for(i);
     cs.seed = seed * 1000 + static_cast<std::uint64_t>(i);
-    const Eigen::Vector3d x0 = start_state(rng);
-    const ClosedLoopResult r = run_closed_loop(ts, tube, goal, x0, cs);
-    SCOPED_TRACE(::testing::Message() << "run " << i << " x0 " << x0.transpose());
-    EXPECT_EQ(r.exits, 0U);
-    EXPECT_TRUE(r.arrived);
-    EXPECT_TRUE(r.final_state_in_goal);
-    EXPECT_EQ(r.rejected_commands, 0U);
-    std::printf("run %d: %s\n", i, summary(r).c_str());
+    const Eigen::Vector3d x0 = test::start_state(rng);
+    test::expect_good_run(run_closed_loop(ts, tube, goal, x0, cs), x0);
   }
 }
 
-TEST(ClosedLoop, StraightCorridorUniformDisturbance) {
-  run_many(straight(), DisturbanceMode::kUniform, 5, 1);
+TEST(ClosedLoop, StraightCorridor) {
+  run_starts({}, make_polyline_tube(straight()), goal_at_end(straight(), 0.25), 8, 1);
 }
 
-TEST(ClosedLoop, LShapedCorridorAdversarial) {
-  run_many(l_shaped(), DisturbanceMode::kAdversarial, 5, 2);
+TEST(ClosedLoop, LShapedCorridor) {
+  run_starts({}, make_polyline_tube(l_shaped()), goal_at_end(l_shaped(), 0.25), 8, 2);
 }
 
 TEST(ClosedLoop, ReferenceScenarioTube) {
   const test::ReferenceSetup& ref = test::reference_setup();
   ASSERT_EQ(ref.plan.status, planning::PlannerStatus::kSolved) << ref.plan.message;
-  const Tube& tube = ref.plan.tube;
-  std::printf("reference tube: %zu boxes\n", tube.boxes.size());
   tracking::TrackerSettings ts;
   tracking::apply_scenario(ref.scenario, ts);
-  std::mt19937_64 rng(5);
-  for (int i = 0; i < 5; ++i) {
+  run_starts(ts, ref.plan.tube, ref.scenario.goal, 20, 3);
+}
+
+TEST(ClosedLoop, ReferenceScenarioStartCornersAdversarial) {
+  const test::ReferenceSetup& ref = test::reference_setup();
+  ASSERT_EQ(ref.plan.status, planning::PlannerStatus::kSolved) << ref.plan.message;
+  tracking::TrackerSettings ts;
+  tracking::apply_scenario(ref.scenario, ts);
+  int i = 0;
+  for (const Eigen::Vector3d& x0 : test::start_corners()) {
     ClosedLoopSettings cs;
     cs.mode = DisturbanceMode::kAdversarial;
-    cs.seed = 77 + static_cast<std::uint64_t>(i);
-    const Eigen::Vector3d x0 = start_state(rng);
-    const ClosedLoopResult r = run_closed_loop(ts, tube, ref.scenario.goal, x0, cs);
-    std::printf("ref run %d: %s\n", i, summary(r).c_str());
-    EXPECT_EQ(r.exits, 0U);
-    EXPECT_TRUE(r.arrived);
+    cs.seed = 500 + static_cast<std::uint64_t>(i++);
+    test::expect_good_run(run_closed_loop(ts, ref.plan.tube, ref.scenario.goal, x0, cs), x0);
   }
 }
 

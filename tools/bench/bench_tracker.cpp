@@ -1,0 +1,203 @@
+// vtt_bench_tracker: wall-clock time of the tracker's control cycle (prefix integration, tube
+// lookup, spline, feedback, validated check of the command and every fallback tried) over whole
+// closed-loop runs on the reference scenario's tube, with a baseline in the same run.
+// See BENCHMARKS.md.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/planning/box_rrt.hpp"
+#include "core/plant/closed_loop.hpp"
+#include "core/tracking/scenario_settings.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: vtt_bench_tracker [options]
+
+Plans the scenario's tube (box-RRT, the scenario's own seed and iteration budget), then runs the
+tracker in closed loop against the simulated Dubins car (in process, no DDS) from start states
+drawn in the scenario's start box, with the settings of the closed-loop test (control period
+20 ms, horizon 0.1 s, fixed 20 ms integration steps of Taylor order 5 / Taylor-model order 2,
+disturbances at the declared bounds switched adversarially every 5 ms). Every control cycle is
+timed with steady_clock: prefix integration, tube lookup, spline, feedback, the validated check
+of the command and of every fallback tried. Prints the median, p99 and max over all cycles of all
+runs, and the same for the baseline: the same runs with the integrator's default settings
+(adaptive steps, Taylor order 12, Taylor-model order 4), and their ratio.
+
+options:
+  --json           one JSON object: {"cycles", "median_us", "p99_us", "max_us",
+                   "fallbacks": [validation failures at levels 0..3], "by_level": [cycles ending
+                   at levels 0..3, and with nothing sent], "arrived", "runs",
+                   "baseline": {same timing fields}, "p99_ratio", "median_ratio"}
+  --runs N         closed-loop runs (default 5)
+  --scenario FILE  scenario YAML (default config/scenarios/reference.yaml in the source tree)
+  --no-baseline    skip the baseline runs
+  -h, --help       this text
+)";
+
+struct Options {
+  bool json = false;
+  bool baseline = true;
+  int runs = 5;
+  std::string scenario = std::string(VTT_SOURCE_DIR) + "/config/scenarios/reference.yaml";
+};
+
+[[noreturn]] void usage_error(const std::string& what) {
+  std::cerr << "vtt_bench_tracker: " << what << " (try --help)\n";
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error("missing value after " + a);
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (a == "--json") {
+      o.json = true;
+    } else if (a == "--no-baseline") {
+      o.baseline = false;
+    } else if (a == "--runs") {
+      const std::string v = value();
+      o.runs = std::atoi(v.c_str());
+      if (o.runs < 1) usage_error("--runs needs a positive integer, got '" + v + "'");
+    } else if (a == "--scenario") {
+      o.scenario = value();
+    } else {
+      usage_error("unknown option '" + a + "'");
+    }
+  }
+  return o;
+}
+
+struct Timing {
+  std::size_t cycles = 0;
+  double median_us = 0, p99_us = 0, max_us = 0;
+  vtt::tracking::TrackerCounters counters;
+  int arrived = 0;
+  std::uint64_t exits = 0;
+};
+
+double quantile(std::vector<double>& v, double q) {
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+Timing run(const vtt::Scenario& sc, const vtt::Tube& tube, const vtt::tracking::TrackerSettings& ts,
+           int runs) {
+  std::mt19937_64 rng(42);
+  const vtt::StateBox& init = sc.initial;
+  std::vector<double> us;
+  Timing t;
+  for (int i = 0; i < runs; ++i) {
+    vtt::plant::ClosedLoopSettings cs;
+    cs.mode = vtt::plant::DisturbanceMode::kAdversarial;
+    cs.disturbance = {sc.disturbance.dv, sc.disturbance.du};
+    cs.sensor = {sc.sensor.x, sc.sensor.y, sc.sensor.theta};
+    cs.seed = 7 + static_cast<std::uint64_t>(i);
+    cs.time_cycles = true;
+    Eigen::Vector3d x0;
+    for (int k = 0; k < 3; ++k) {
+      std::uniform_real_distribution<double> d(init(k).lower(), init(k).upper());
+      x0[k] = d(rng);
+    }
+    const vtt::plant::ClosedLoopResult r = vtt::plant::run_closed_loop(ts, tube, sc.goal, x0, cs);
+    us.insert(us.end(), r.cycle_us.begin(), r.cycle_us.end());
+    t.arrived += r.arrived ? 1 : 0;
+    t.exits += r.exits;
+    for (int k = 0; k < vtt::tracking::kFallbackLevels; ++k) {
+      t.counters.validation_failures[k] += r.counters.validation_failures[k];
+    }
+    for (int k = 0; k <= vtt::tracking::kFallbackLevels; ++k) {
+      t.counters.commands_by_level[k] += r.counters.commands_by_level[k];
+    }
+  }
+  t.cycles = us.size();
+  t.median_us = quantile(us, 0.5);
+  t.p99_us = quantile(us, 0.99);
+  t.max_us = *std::max_element(us.begin(), us.end());
+  return t;
+}
+
+template <class A>
+std::string list(const A& a) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + std::to_string(a[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  vtt::Scenario sc;
+  try {
+    sc = vtt::scenario::load_scenario(o.scenario);
+  } catch (const std::exception& e) {
+    std::cerr << "vtt_bench_tracker: " << e.what() << "\n";
+    return 2;
+  }
+  vtt::planning::BoxRrt planner = vtt::planning::make_box_rrt(sc);
+  const vtt::planning::PlanResult plan = planner.solve(vtt::planning::make_termination(sc.planner));
+  if (plan.status != vtt::planning::PlannerStatus::kSolved) {
+    std::cerr << "vtt_bench_tracker: the planner did not solve '" << o.scenario
+              << "': " << plan.message << "\n";
+    return 1;
+  }
+  vtt::tracking::TrackerSettings ts;
+  vtt::tracking::apply_scenario(sc, ts);
+  if (!o.json)
+    std::fprintf(stderr, "tube: %zu boxes; %d runs...\n", plan.tube.boxes.size(), o.runs);
+  const Timing ours = run(sc, plan.tube, ts, o.runs);
+  Timing base;
+  if (o.baseline) {
+    vtt::tracking::TrackerSettings tb = ts;
+    tb.validator.integrator = vtt::IntegratorSettings{};  // adaptive, order 12, TM order 4
+    base = run(sc, plan.tube, tb, o.runs);
+  }
+  const auto& c = ours.counters;
+  if (o.json) {
+    std::printf(
+        "{\"cycles\": %zu, \"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f, "
+        "\"fallbacks\": %s, \"by_level\": %s, \"arrived\": %d, \"runs\": %d, \"exits\": %llu",
+        ours.cycles, ours.median_us, ours.p99_us, ours.max_us, list(c.validation_failures).c_str(),
+        list(c.commands_by_level).c_str(), ours.arrived, o.runs,
+        static_cast<unsigned long long>(ours.exits));
+    if (o.baseline) {
+      std::printf(
+          ", \"baseline\": {\"name\": \"integrator defaults\", \"cycles\": %zu, \"median_us\": "
+          "%.2f, \"p99_us\": %.2f, \"max_us\": %.2f, \"arrived\": %d}, \"p99_ratio\": %.2f, "
+          "\"median_ratio\": %.2f",
+          base.cycles, base.median_us, base.p99_us, base.max_us, base.arrived,
+          base.p99_us / ours.p99_us, base.median_us / ours.median_us);
+    }
+    std::printf("}\n");
+    return 0;
+  }
+  std::printf("%-28s %8s %10s %10s %10s %8s\n", "", "cycles", "median_us", "p99_us", "max_us",
+              "arrived");
+  std::printf("%-28s %8zu %10.1f %10.1f %10.1f %5d/%d\n", "tracker (closed-loop test)", ours.cycles,
+              ours.median_us, ours.p99_us, ours.max_us, ours.arrived, o.runs);
+  if (o.baseline) {
+    std::printf("%-28s %8zu %10.1f %10.1f %10.1f %5d/%d\n", "baseline: integrator defaults",
+                base.cycles, base.median_us, base.p99_us, base.max_us, base.arrived, o.runs);
+    std::printf("ratio baseline/ours: median %.2f, p99 %.2f\n", base.median_us / ours.median_us,
+                base.p99_us / ours.p99_us);
+  }
+  std::printf(
+      "validation failures per level 0..3: %s; cycles by level 0..3, none: %s; exits %llu\n",
+      list(c.validation_failures).c_str(), list(c.commands_by_level).c_str(),
+      static_cast<unsigned long long>(ours.exits));
+  return 0;
+}
