@@ -48,5 +48,6 @@ vtt_add_library(dds
   SOURCES
     transport/endpoint_factory.cpp
     transport/participant.cpp
+    transport/type_user_data.cpp  # endpoint USER_DATA typehash (ROS 2 Iron+), from vtt::ros2
   PUBLIC_LIBS vtt::dds_transport
-  PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds)
+  PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds vtt::ros2)

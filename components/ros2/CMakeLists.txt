@@ -40,4 +40,47 @@ vtt_add_library(ros2
     type_registry.cpp
     sha256.cpp
     type_hash.cpp
+    dynamic_message.cpp
+    message_format.cpp
   PRIVATE_LIBS OpenSSL::Crypto)
+
+# vtt::ros2_mcap: MCAP files written and checked from the MCAP specification (no DDS, no ROS).
+vtt_add_library(ros2_mcap
+  SOURCES
+    mcap/crc32.cpp
+    mcap/records.cpp
+    mcap/mcap_writer.cpp
+    mcap/mcap_reader.cpp)
+
+# vtt::ros2_bag: rosbag2's MCAP layout over vtt::ros2_mcap (schemas, channels, QoS metadata).
+vtt_add_library(ros2_bag
+  SOURCES
+    bag/qos_yaml.cpp
+    bag/rosbag2_writer.cpp
+  PUBLIC_LIBS vtt::ros2 vtt::ros2_mcap vtt::dds_transport
+  PRIVATE_LIBS yaml-cpp)
+
+# vtt::ros2_graph: ros_discovery_info for a node (needs the DDS transport).
+if(TARGET vtt::dds)
+  vtt_add_library(ros2_graph
+    SOURCES graph/node_graph.cpp
+    PUBLIC_LIBS vtt::dds vtt::ros2)
+endif()
+
+# vtt::ros2_discovery: the DDS graph through Cyclone's builtin topics, and its ROS 2 view.
+if(TARGET vtt::dds_cyclonedds)
+  vtt_add_library(ros2_discovery
+    SOURCES
+      graph/dds_graph.cpp
+      graph/ros_graph.cpp
+    PUBLIC_LIBS vtt::dds_transport vtt::messages
+    PRIVATE_LIBS vtt::dds_cyclonedds CycloneDDS::ddsc)
+endif()
+
+# vtt::ros2_bridge: readers/writers chosen by ROS type name, carrying CDR bytes (bag, vtt_ros).
+if(TARGET vtt::dds)
+  vtt_add_library(ros2_bridge
+    SOURCES bridge/raw_endpoints.cpp
+    PUBLIC_LIBS vtt::dds
+    PRIVATE_LIBS vtt::dds_fastdds_types)
+endif()

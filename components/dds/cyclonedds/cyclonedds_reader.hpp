@@ -35,6 +35,9 @@ class CycloneDdsReader final : public detail::ReaderPort {
                               nullptr, nullptr);
     check(topic_, "cannot create topic '" + topic_name_ + "'");
     const QosHandle qos = make_qos(spec.qos);
+    if (!spec.user_data.empty()) {  // ROS 2's "typehash=...;"
+      dds_qset_userdata(qos.get(), spec.user_data.data(), spec.user_data.size());
+    }
     const ListenerHandle listener = listener_.make();
     reader_ = dds_create_reader(participant_->handle(), topic_, qos.get(), listener.get());
     if (reader_ < 0) {

@@ -31,6 +31,10 @@ class FastDdsReader final : public detail::ReaderPort {
     topic_ = participant_->acquire_topic(spec.dds_topic, type);
     auto qos = participant_->subscriber()->get_default_datareader_qos();
     apply(spec.qos, qos);
+    if (!spec.user_data.empty()) {  // ROS 2's "typehash=...;"
+      qos.user_data().setValue(std::vector<eprosima::fastrtps::rtps::octet>(spec.user_data.begin(),
+                                                                            spec.user_data.end()));
+    }
     reader_ = participant_->subscriber()->create_datareader(
         topic_, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (reader_ == nullptr) {

@@ -26,6 +26,10 @@ class FastDdsWriter final : public detail::WriterPort<T> {
     topic_ = participant_->acquire_topic(spec.dds_topic, type);
     auto qos = participant_->publisher()->get_default_datawriter_qos();
     apply(spec.qos, qos);
+    if (!spec.user_data.empty()) {  // ROS 2's "typehash=...;"
+      qos.user_data().setValue(std::vector<eprosima::fastrtps::rtps::octet>(spec.user_data.begin(),
+                                                                            spec.user_data.end()));
+    }
     writer_ = participant_->publisher()->create_datawriter(
         topic_, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {

@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 
+#include "dds/messages/traits.hpp"
 #include "dds/transport/participant_options.hpp"
 #include "dds/transport/ports.hpp"
 #include "dds/transport/reader.hpp"
@@ -59,7 +60,8 @@ class Participant {
   template <class T>
   Writer<T> create_writer(std::string_view topic, const QosProfile& qos, WriterEvents events = {},
                           TopicNaming naming = TopicNaming::kRos) {
-    detail::EndpointSpec spec{dds_topic(topic, naming), qos};
+    detail::EndpointSpec spec{dds_topic(topic, naming), qos,
+                              detail::type_user_data(msg::MessageTraits<T>::kRosName)};
     auto port = detail::make_writer_port<T>(port_, spec, std::move(events));
     return Writer<T>(std::move(port), std::move(spec.dds_topic));
   }
@@ -70,7 +72,8 @@ class Participant {
   Reader<T> create_reader(std::string_view topic, const QosProfile& qos,
                           detail::SampleCallback<T> on_sample, ReaderEvents events = {},
                           TopicNaming naming = TopicNaming::kRos) {
-    detail::EndpointSpec spec{dds_topic(topic, naming), qos};
+    detail::EndpointSpec spec{dds_topic(topic, naming), qos,
+                              detail::type_user_data(msg::MessageTraits<T>::kRosName)};
     auto port = detail::make_reader_port<T>(port_, spec, std::move(on_sample), std::move(events));
     return Reader<T>(std::move(port), std::move(spec.dds_topic));
   }

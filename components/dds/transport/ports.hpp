@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "dds/transport/events.hpp"
 #include "dds/transport/guid.hpp"
@@ -26,7 +27,13 @@ class ParticipantPort {
 struct EndpointSpec {
   std::string dds_topic;  ///< already mapped ("rt/vtt/tube" or a raw name)
   QosProfile qos;
+  std::string user_data;  ///< endpoint USER_DATA; ROS 2 (Iron+) puts "typehash=RIHS01_...;" here
 };
+
+/// "typehash=RIHS01_<hex>;" for `ros_type` ("pkg/msg/Type"): the endpoint USER_DATA of ROS 2
+/// Iron and later (REP 2011 type hash, computed by vtt::ros2 from the .msg definitions).
+/// Empty for a type without a definition. Computed once per type.
+std::string type_user_data(std::string_view ros_type);
 
 class EndpointPort {
  public:

@@ -10,3 +10,21 @@ vtt_add_test(ros2_message_definitions_test
   LABELS unit)
 target_compile_definitions(ros2_message_definitions_test PRIVATE
   VTT_TEST_IDL_ROOT="${PROJECT_SOURCE_DIR}/idl")
+
+vtt_add_test(ros2_mcap_test
+  SOURCES mcap_test.cpp
+  LIBS vtt::ros2_mcap
+  LABELS unit)
+
+# Decodes payloads serialized by the Fast DDS type support (the wire bytes; both vendors are
+# byte-identical, see tests/unit/dds/messages/cross_vendor_cdr_test).
+vtt_add_test(ros2_dynamic_message_test
+  SOURCES dynamic_message_test.cpp
+  LIBS vtt::ros2 vtt::dds_fastdds_types
+  LABELS unit)
+target_include_directories(ros2_dynamic_message_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
+
+vtt_add_test(ros2_qos_yaml_test
+  SOURCES qos_yaml_test.cpp
+  LIBS vtt::ros2_bag
+  LABELS unit)

@@ -1,0 +1,124 @@
+#include "ros2/bridge/raw_endpoints.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "dds/fastdds/types/cdr.hpp"
+#include "dds/transport/message_types.hpp"
+
+namespace vtt::ros2 {
+
+struct RawReader::Port {
+  virtual ~Port() = default;
+  virtual dds::Guid guid() const = 0;
+  virtual std::int32_t matched_count() const = 0;
+  virtual std::uint64_t rejected_count() const = 0;
+};
+
+struct RawWriter::Port {
+  virtual ~Port() = default;
+  virtual void write(std::span<const std::uint8_t> cdr) = 0;
+  virtual dds::Guid guid() const = 0;
+  virtual std::int32_t matched_count() const = 0;
+};
+
+namespace {
+
+template <class T>
+struct TypedReader final : RawReader::Port {
+  TypedReader(dds::Participant& p, std::string_view topic, const dds::QosProfile& qos,
+              RawSampleCallback on_sample, dds::TopicNaming naming)
+      : reader(p.create_reader<T>(
+            topic, qos,
+            [cb = std::move(on_sample)](const T& sample, const dds::SampleInfo& info) {
+              const auto cdr = dds::fastdds::serialize(sample);
+              cb(cdr, info);
+            },
+            {}, naming)) {}
+  dds::Guid guid() const override { return reader.guid(); }
+  std::int32_t matched_count() const override { return reader.matched_count(); }
+  std::uint64_t rejected_count() const override { return reader.rejected_count(); }
+  dds::Reader<T> reader;
+};
+
+template <class T>
+struct TypedWriter final : RawWriter::Port {
+  TypedWriter(dds::Participant& p, std::string_view topic, const dds::QosProfile& qos,
+              dds::TopicNaming naming)
+      : writer(p.create_writer<T>(topic, qos, {}, naming)) {}
+  void write(std::span<const std::uint8_t> cdr) override {
+    writer.write(dds::fastdds::deserialize<T>(cdr));
+  }
+  dds::Guid guid() const override { return writer.guid(); }
+  std::int32_t matched_count() const override { return writer.matched_count(); }
+  dds::Writer<T> writer;
+};
+
+[[noreturn]] void unsupported(std::string_view ros_type) {
+  std::string known;
+  for (const auto& t : raw_types()) {
+    known += (known.empty() ? "" : ", ") + t;
+  }
+  throw std::invalid_argument("message type '" + std::string(ros_type) +
+                              "' is not one vtt carries (known: " + known + ")");
+}
+
+}  // namespace
+
+std::vector<std::string> raw_types() {
+  std::vector<std::string> out;
+#define VTT_RAW_NAME(T) out.emplace_back(msg::MessageTraits<T>::kRosName);
+  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_RAW_NAME)
+#undef VTT_RAW_NAME
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool is_raw_type(std::string_view ros_type) {
+  const auto types = raw_types();
+  return std::find(types.begin(), types.end(), ros_type) != types.end();
+}
+
+RawReader::RawReader(dds::Participant& participant, std::string_view topic,
+                     std::string_view ros_type, const dds::QosProfile& qos,
+                     RawSampleCallback on_sample, dds::TopicNaming naming) {
+#define VTT_RAW_READER(T)                                                                        \
+  if (ros_type == msg::MessageTraits<T>::kRosName) {                                             \
+    port_ =                                                                                      \
+        std::make_unique<TypedReader<T>>(participant, topic, qos, std::move(on_sample), naming); \
+    return;                                                                                      \
+  }
+  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_RAW_READER)
+#undef VTT_RAW_READER
+  unsupported(ros_type);
+}
+
+RawReader::~RawReader() = default;
+RawReader::RawReader(RawReader&&) noexcept = default;
+RawReader& RawReader::operator=(RawReader&&) noexcept = default;
+dds::Guid RawReader::guid() const { return port_->guid(); }
+std::int32_t RawReader::matched_count() const { return port_->matched_count(); }
+std::uint64_t RawReader::rejected_count() const { return port_->rejected_count(); }
+
+RawWriter::RawWriter(dds::Participant& participant, std::string_view topic,
+                     std::string_view ros_type, const dds::QosProfile& qos,
+                     dds::TopicNaming naming) {
+#define VTT_RAW_WRITER(T)                                                      \
+  if (ros_type == msg::MessageTraits<T>::kRosName) {                           \
+    port_ = std::make_unique<TypedWriter<T>>(participant, topic, qos, naming); \
+    return;                                                                    \
+  }
+  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_RAW_WRITER)
+#undef VTT_RAW_WRITER
+  unsupported(ros_type);
+}
+
+RawWriter::~RawWriter() = default;
+RawWriter::RawWriter(RawWriter&&) noexcept = default;
+RawWriter& RawWriter::operator=(RawWriter&&) noexcept = default;
+void RawWriter::write(std::span<const std::uint8_t> cdr) { port_->write(cdr); }
+dds::Guid RawWriter::guid() const { return port_->guid(); }
+std::int32_t RawWriter::matched_count() const { return port_->matched_count(); }
+
+}  // namespace vtt::ros2

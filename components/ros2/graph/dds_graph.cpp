@@ -1,0 +1,208 @@
+// Cyclone's builtin-topic readers keep one sample per discovered entity; a read (not take) of
+// all samples with instance state ALIVE is the current graph.
+#include "ros2/graph/dds_graph.hpp"
+
+#include <dds/dds.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+#include "dds/cyclonedds/cyclonedds_domain.hpp"
+
+namespace vtt::ros2 {
+namespace {
+
+constexpr int kMaxSamples = 8192;
+
+dds::Guid to_guid(const dds_guid_t& g) {
+  dds::Guid out{};
+  std::memcpy(out.data(), g.v, out.size());
+  return out;
+}
+
+dds::OptionalDuration duration(dds_duration_t d) {
+  if (d == DDS_INFINITY || d < 0) {
+    return std::nullopt;
+  }
+  return std::chrono::nanoseconds(d);
+}
+
+dds::QosProfile profile(const dds_qos_t* qos) {
+  dds::QosProfile q;
+  dds_reliability_kind_t reliability = DDS_RELIABILITY_BEST_EFFORT;
+  dds_duration_t blocking = 0;
+  if (dds_qget_reliability(qos, &reliability, &blocking)) {
+    q.reliability = reliability == DDS_RELIABILITY_RELIABLE ? dds::Reliability::kReliable
+                                                            : dds::Reliability::kBestEffort;
+  }
+  dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
+  if (dds_qget_durability(qos, &durability)) {
+    q.durability = durability == DDS_DURABILITY_VOLATILE ? dds::Durability::kVolatile
+                                                         : dds::Durability::kTransientLocal;
+  }
+  dds_history_kind_t history = DDS_HISTORY_KEEP_LAST;
+  int32_t depth = 1;
+  if (dds_qget_history(qos, &history, &depth)) {
+    q.history =
+        history == DDS_HISTORY_KEEP_ALL ? dds::HistoryKind::kKeepAll : dds::HistoryKind::kKeepLast;
+    q.history_depth = std::max(depth, 1);
+  }
+  dds_duration_t d = DDS_INFINITY;
+  q.deadline = dds_qget_deadline(qos, &d) ? duration(d) : std::nullopt;
+  d = DDS_INFINITY;
+  q.lifespan = dds_qget_lifespan(qos, &d) ? duration(d) : std::nullopt;
+  dds_liveliness_kind_t liveliness = DDS_LIVELINESS_AUTOMATIC;
+  d = DDS_INFINITY;
+  if (dds_qget_liveliness(qos, &liveliness, &d)) {
+    q.liveliness = liveliness == DDS_LIVELINESS_MANUAL_BY_TOPIC ? dds::Liveliness::kManualByTopic
+                                                                : dds::Liveliness::kAutomatic;
+    q.liveliness_lease = duration(d);
+  }
+  return q;
+}
+
+std::string user_data(const dds_qos_t* qos) {
+  void* value = nullptr;
+  size_t size = 0;
+  if (qos == nullptr || !dds_qget_userdata(qos, &value, &size) || value == nullptr) {
+    return {};
+  }
+  std::string out(static_cast<const char*>(value), size);
+  dds_free(value);
+  return out;
+}
+
+// Calls `each` with every valid, alive sample of a builtin reader.
+template <class Sample, class Each>
+void read_alive(dds_entity_t reader, Each each) {
+  std::vector<void*> samples(kMaxSamples, nullptr);  // null: Cyclone lends its own buffers
+  std::vector<dds_sample_info_t> infos(kMaxSamples);
+  const int32_t n = dds_read(reader, samples.data(), infos.data(), kMaxSamples, kMaxSamples);
+  if (n < 0) {
+    throw std::runtime_error(std::string("cyclonedds: reading the builtin topics failed: ") +
+                             dds_strretcode(n));
+  }
+  for (int32_t i = 0; i < n; ++i) {
+    if (infos[static_cast<std::size_t>(i)].valid_data &&
+        infos[static_cast<std::size_t>(i)].instance_state == DDS_IST_ALIVE) {
+      each(*static_cast<const Sample*>(samples[static_cast<std::size_t>(i)]));
+    }
+  }
+  dds_return_loan(reader, samples.data(), n);
+}
+
+}  // namespace
+
+struct DdsGraph::Impl {
+  explicit Impl(const dds::ParticipantOptions& options)
+      : domain(options.domain_id, cyclone_config(options)) {
+    participant = dds_create_participant(domain.id(), nullptr, nullptr);
+    if (participant < 0) {
+      throw std::runtime_error("cyclonedds: cannot create a graph participant on domain " +
+                               std::to_string(options.domain_id) + ": " +
+                               dds_strretcode(participant));
+    }
+    participants =
+        dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+    publications =
+        dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+    subscriptions =
+        dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+    if (participants < 0 || publications < 0 || subscriptions < 0) {
+      dds_delete(participant);
+      throw std::runtime_error("cyclonedds: cannot read the builtin discovery topics");
+    }
+    dds_guid_t own{};
+    dds_get_guid(participant, &own);
+    self = to_guid(own);
+    ignored.push_back(self);
+  }
+  ~Impl() { dds_delete(participant); }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  static std::string cyclone_config(dds::ParticipantOptions options) {
+    options.vendor = dds::Vendor::kCycloneDds;
+    return dds::resolved_config_file(options);
+  }
+  bool is_ignored(const dds::Guid& g) const {
+    return std::find(ignored.begin(), ignored.end(), g) != ignored.end();
+  }
+
+  dds::cyclonedds::CycloneDdsDomain domain;
+  dds_entity_t participant = 0;
+  dds_entity_t participants = 0;
+  dds_entity_t publications = 0;
+  dds_entity_t subscriptions = 0;
+  dds::Guid self{};
+  mutable std::mutex mutex;
+  std::vector<dds::Guid> ignored;
+};
+
+DdsGraph::DdsGraph(const dds::ParticipantOptions& options)
+    : impl_(std::make_unique<Impl>(options)) {}
+
+DdsGraph::~DdsGraph() = default;
+
+void DdsGraph::ignore(const dds::Guid& participant) {
+  const std::lock_guard lock(impl_->mutex);
+  impl_->ignored.push_back(participant);
+}
+
+dds::Guid DdsGraph::guid() const { return impl_->self; }
+
+GraphSnapshot DdsGraph::snapshot() const {
+  const std::lock_guard lock(impl_->mutex);
+  GraphSnapshot out;
+  read_alive<dds_builtintopic_participant_t>(
+      impl_->participants, [&](const dds_builtintopic_participant_t& p) {
+        const dds::Guid guid = to_guid(p.key);
+        if (impl_->is_ignored(guid)) {
+          return;
+        }
+        DiscoveredParticipant d{guid, {}, user_data(p.qos)};
+        char* name = nullptr;
+        if (p.qos != nullptr && dds_qget_entity_name(p.qos, &name) && name != nullptr) {
+          d.name = name;
+          dds_free(name);
+        }
+        out.participants.push_back(std::move(d));
+      });
+  for (const bool writers : {true, false}) {
+    read_alive<dds_builtintopic_endpoint_t>(
+        writers ? impl_->publications : impl_->subscriptions,
+        [&](const dds_builtintopic_endpoint_t& e) {
+          const dds::Guid participant = to_guid(e.participant_key);
+          if (impl_->is_ignored(participant)) {
+            return;
+          }
+          out.endpoints.push_back(
+              {to_guid(e.key), participant, writers, e.topic_name != nullptr ? e.topic_name : "",
+               e.type_name != nullptr ? e.type_name : "", profile(e.qos), user_data(e.qos)});
+        });
+  }
+  return out;
+}
+
+std::optional<std::string> user_data_value(const std::string& user_data, const std::string& key) {
+  std::size_t at = 0;
+  while (at < user_data.size()) {
+    const auto end = user_data.find(';', at);
+    const std::string item = user_data.substr(at, end == std::string::npos ? end : end - at);
+    const auto eq = item.find('=');
+    if (eq != std::string::npos && item.substr(0, eq) == key) {
+      return item.substr(eq + 1);
+    }
+    if (end == std::string::npos) {
+      break;
+    }
+    at = end + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace vtt::ros2

@@ -1,0 +1,20 @@
+# Installs the oracle's npm packages, exactly the versions of package-lock.json, into DST.
+# Skips the network when DST already holds them for this lockfile.
+file(MAKE_DIRECTORY "${DST}")
+foreach(f package.json package-lock.json check_mcap.mjs)
+  configure_file("${SRC}/${f}" "${DST}/${f}" COPYONLY)
+endforeach()
+file(SHA256 "${SRC}/package-lock.json" lock_hash)
+if(EXISTS "${DST}/node_modules/.vtt-lock-hash")
+  file(READ "${DST}/node_modules/.vtt-lock-hash" installed)
+  if(installed STREQUAL lock_hash)
+    message(STATUS "npm packages already installed for this lockfile")
+    return()
+  endif()
+endif()
+execute_process(COMMAND "${NPM}" ci --no-audit --no-fund
+  WORKING_DIRECTORY "${DST}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "npm ci failed (${rc}) in ${DST}")
+endif()
+file(WRITE "${DST}/node_modules/.vtt-lock-hash" "${lock_hash}")

@@ -1,0 +1,44 @@
+#pragma once
+// The vtt_ros subcommands, each printing what the ros2 command of the same name prints.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "tools/ros/graph_session.hpp"
+
+namespace vtt::ros_cli {
+
+struct CommonOptions {
+  double spin_time_s = 2.0;     ///< how long to wait for discovery
+  bool include_hidden = false;  ///< --include-hidden-topics / --all
+};
+
+/// Every DDS participant and endpoint discovered (any topic, not only ROS ones).
+int dds_endpoints(GraphSession& s, const CommonOptions& o, std::ostream& out);
+int node_list(GraphSession& s, const CommonOptions& o, std::ostream& out);
+int node_info(GraphSession& s, const CommonOptions& o, const std::string& node, std::ostream& out);
+int topic_list(GraphSession& s, const CommonOptions& o, bool show_types, std::ostream& out);
+int topic_info(GraphSession& s, const CommonOptions& o, const std::string& topic, bool verbose,
+               std::ostream& out);
+
+struct EchoOptions {
+  std::string topic;
+  std::string type;      ///< empty: taken from the graph
+  int count = 0;         ///< stop after this many messages (0: until interrupted or timeout)
+  double timeout_s = 0;  ///< give up after this long (0: never)
+};
+int topic_echo(GraphSession& s, const CommonOptions& o, const EchoOptions& e, std::ostream& out);
+
+struct HzOptions {
+  std::string topic;
+  std::string type;
+  std::size_t window = 10000;  ///< samples in the statistics window (ros2 topic hz's default)
+  double duration_s = 0;       ///< stop after this long (0: until interrupted)
+};
+int topic_hz(GraphSession& s, const CommonOptions& o, const HzOptions& h, std::ostream& out);
+
+/// Set by SIGINT/SIGTERM: long-running commands stop and print what they have.
+bool stop_requested();
+void install_signal_handlers();
+
+}  // namespace vtt::ros_cli
