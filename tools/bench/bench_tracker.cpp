@@ -25,15 +25,19 @@ drawn in the scenario's start box, with the settings of the closed-loop test (co
 20 ms, horizon 0.1 s, fixed 20 ms integration steps of Taylor order 5 / Taylor-model order 2,
 disturbances at the declared bounds switched adversarially every 5 ms). Every control cycle is
 timed with steady_clock: prefix integration, tube lookup, spline, feedback, the validated check
-of the command and of every fallback tried. Prints the median, p99 and max over all cycles of all
-runs, and the same for the baseline: the same runs with the integrator's default settings
-(adaptive steps, Taylor order 12, Taylor-model order 4), and their ratio.
+of the command and of every fallback tried; wall clock and thread CPU time (the machine is shared:
+CPU time is immune to preemption). Prints the median, p99 and max over all cycles of all runs, and
+the same for two baselines in the same run: the naive integration setting (a plain interval
+Taylor series: the same steps and orders without Taylor models) and the integrator's default
+settings (adaptive steps, Taylor order 12, Taylor-model order 4), with the ratios.
 
 options:
   --json           one JSON object: {"cycles", "median_us", "p99_us", "max_us",
                    "fallbacks": [validation failures at levels 0..3], "by_level": [cycles ending
                    at levels 0..3, and with nothing sent], "arrived", "runs",
-                   "baseline": {same timing fields}, "p99_ratio", "median_ratio"}
+                   "exits", "cpu": {"median_us", "p99_us", "max_us"},
+                   "baseline": {interval Taylor: same fields}, "p99_ratio", "median_ratio",
+                   "cpu_p99_ratio", "cpu_median_ratio", "integrator_defaults": {...}}
   --runs N         closed-loop runs (default 5)
   --scenario FILE  scenario YAML (default config/scenarios/reference.yaml in the source tree)
   --no-baseline    skip the baseline runs
@@ -80,9 +84,14 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+struct Stats {
+  double median_us = 0, p99_us = 0, max_us = 0;
+};
+
 struct Timing {
   std::size_t cycles = 0;
-  double median_us = 0, p99_us = 0, max_us = 0;
+  double median_us = 0, p99_us = 0, max_us = 0;  // wall clock
+  Stats cpu;                                     // thread CPU time
   vtt::tracking::TrackerCounters counters;
   int arrived = 0;
   std::uint64_t exits = 0;
@@ -98,7 +107,7 @@ Timing run(const vtt::Scenario& sc, const vtt::Tube& tube, const vtt::tracking::
            int runs) {
   std::mt19937_64 rng(42);
   const vtt::StateBox& init = sc.initial;
-  std::vector<double> us;
+  std::vector<double> us, cpu;
   Timing t;
   for (int i = 0; i < runs; ++i) {
     vtt::plant::ClosedLoopSettings cs;
@@ -114,6 +123,7 @@ Timing run(const vtt::Scenario& sc, const vtt::Tube& tube, const vtt::tracking::
     }
     const vtt::plant::ClosedLoopResult r = vtt::plant::run_closed_loop(ts, tube, sc.goal, x0, cs);
     us.insert(us.end(), r.cycle_us.begin(), r.cycle_us.end());
+    cpu.insert(cpu.end(), r.cycle_cpu_us.begin(), r.cycle_cpu_us.end());
     t.arrived += r.arrived ? 1 : 0;
     t.exits += r.exits;
     for (int k = 0; k < vtt::tracking::kFallbackLevels; ++k) {
@@ -127,6 +137,9 @@ Timing run(const vtt::Scenario& sc, const vtt::Tube& tube, const vtt::tracking::
   t.median_us = quantile(us, 0.5);
   t.p99_us = quantile(us, 0.99);
   t.max_us = *std::max_element(us.begin(), us.end());
+  t.cpu.median_us = quantile(cpu, 0.5);
+  t.cpu.p99_us = quantile(cpu, 0.99);
+  t.cpu.max_us = *std::max_element(cpu.begin(), cpu.end());
   return t;
 }
 
@@ -160,44 +173,71 @@ int main(int argc, char** argv) {
   if (!o.json)
     std::fprintf(stderr, "tube: %zu boxes; %d runs...\n", plan.tube.boxes.size(), o.runs);
   const Timing ours = run(sc, plan.tube, ts, o.runs);
-  Timing base;
+  // Baselines, same runs: the naive integration setting (plain interval Taylor series, no Taylor
+  // models: max_tm_variables = 0) and the integrator's defaults (adaptive, order 12, TM order 4).
+  Timing base, defaults;
   if (o.baseline) {
     vtt::tracking::TrackerSettings tb = ts;
-    tb.validator.integrator = vtt::IntegratorSettings{};  // adaptive, order 12, TM order 4
+    tb.validator.integrator.max_tm_variables = 0;
     base = run(sc, plan.tube, tb, o.runs);
+    tb.validator.integrator = vtt::IntegratorSettings{};
+    defaults = run(sc, plan.tube, tb, o.runs);
   }
   const auto& c = ours.counters;
   if (o.json) {
     std::printf(
         "{\"cycles\": %zu, \"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f, "
-        "\"fallbacks\": %s, \"by_level\": %s, \"arrived\": %d, \"runs\": %d, \"exits\": %llu",
+        "\"fallbacks\": %s, \"by_level\": %s, \"arrived\": %d, \"runs\": %d, \"exits\": %llu, "
+        "\"cpu\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f}",
         ours.cycles, ours.median_us, ours.p99_us, ours.max_us, list(c.validation_failures).c_str(),
         list(c.commands_by_level).c_str(), ours.arrived, o.runs,
-        static_cast<unsigned long long>(ours.exits));
+        static_cast<unsigned long long>(ours.exits), ours.cpu.median_us, ours.cpu.p99_us,
+        ours.cpu.max_us);
     if (o.baseline) {
       std::printf(
-          ", \"baseline\": {\"name\": \"integrator defaults\", \"cycles\": %zu, \"median_us\": "
-          "%.2f, \"p99_us\": %.2f, \"max_us\": %.2f, \"arrived\": %d}, \"p99_ratio\": %.2f, "
-          "\"median_ratio\": %.2f",
-          base.cycles, base.median_us, base.p99_us, base.max_us, base.arrived,
-          base.p99_us / ours.p99_us, base.median_us / ours.median_us);
+          ", \"baseline\": {\"name\": \"interval Taylor, no Taylor models\", \"cycles\": %zu, "
+          "\"median_us\": "
+          "%.2f, \"p99_us\": %.2f, \"max_us\": %.2f, \"arrived\": %d, \"cpu\": {\"median_us\": "
+          "%.2f, \"p99_us\": %.2f, \"max_us\": %.2f}}, \"p99_ratio\": %.2f, "
+          "\"median_ratio\": %.2f, \"cpu_p99_ratio\": %.2f, \"cpu_median_ratio\": %.2f",
+          base.cycles, base.median_us, base.p99_us, base.max_us, base.arrived, base.cpu.median_us,
+          base.cpu.p99_us, base.cpu.max_us, base.p99_us / ours.p99_us,
+          base.median_us / ours.median_us, base.cpu.p99_us / ours.cpu.p99_us,
+          base.cpu.median_us / ours.cpu.median_us);
+      std::printf(
+          ", \"integrator_defaults\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f, "
+          "\"arrived\": %d, \"fallbacks\": %s, \"cpu\": {\"median_us\": %.2f, \"p99_us\": %.2f}}",
+          defaults.median_us, defaults.p99_us, defaults.max_us, defaults.arrived,
+          list(defaults.counters.validation_failures).c_str(), defaults.cpu.median_us,
+          defaults.cpu.p99_us);
     }
     std::printf("}\n");
     return 0;
   }
-  std::printf("%-28s %8s %10s %10s %10s %8s\n", "", "cycles", "median_us", "p99_us", "max_us",
-              "arrived");
-  std::printf("%-28s %8zu %10.1f %10.1f %10.1f %5d/%d\n", "tracker (closed-loop test)", ours.cycles,
-              ours.median_us, ours.p99_us, ours.max_us, ours.arrived, o.runs);
+  std::printf("%-30s %7s | %26s | %26s |\n", "", "", "wall clock [us]", "thread CPU [us]");
+  std::printf("%-30s %7s | %8s %8s %8s | %8s %8s %8s | %s\n", "", "cycles", "median", "p99", "max",
+              "median", "p99", "max", "arrived");
+  auto row = [&](const char* name, const Timing& t) {
+    std::printf("%-30s %7zu | %8.1f %8.1f %8.1f | %8.1f %8.1f %8.1f | %d/%d\n", name, t.cycles,
+                t.median_us, t.p99_us, t.max_us, t.cpu.median_us, t.cpu.p99_us, t.cpu.max_us,
+                t.arrived, o.runs);
+  };
+  row("tracker (closed-loop test)", ours);
   if (o.baseline) {
-    std::printf("%-28s %8zu %10.1f %10.1f %10.1f %5d/%d\n", "baseline: integrator defaults",
-                base.cycles, base.median_us, base.p99_us, base.max_us, base.arrived, o.runs);
-    std::printf("ratio baseline/ours: median %.2f, p99 %.2f\n", base.median_us / ours.median_us,
-                base.p99_us / ours.p99_us);
+    row("baseline: interval Taylor", base);
+    row("integrator defaults", defaults);
+    std::printf("ratio baseline/ours: wall median %.2f p99 %.2f; cpu median %.2f p99 %.2f\n",
+                base.median_us / ours.median_us, base.p99_us / ours.p99_us,
+                base.cpu.median_us / ours.cpu.median_us, base.cpu.p99_us / ours.cpu.p99_us);
   }
   std::printf(
       "validation failures per level 0..3: %s; cycles by level 0..3, none: %s; exits %llu\n",
       list(c.validation_failures).c_str(), list(c.commands_by_level).c_str(),
       static_cast<unsigned long long>(ours.exits));
+  if (o.baseline) {
+    std::printf("baseline validation failures per level: %s; integrator defaults: %s\n",
+                list(base.counters.validation_failures).c_str(),
+                list(defaults.counters.validation_failures).c_str());
+  }
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "core/plant/dubins_plant.hpp"
@@ -12,6 +13,12 @@ namespace vtt::plant {
 namespace {
 
 constexpr std::size_t kLocalWindow = 24;
+
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
 
 double box_margin(const StateBox& b, const Eigen::Vector3d& x, int n) {
   double m = 1e300;
@@ -103,12 +110,14 @@ ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube
     const double t = static_cast<double>(k) * period;
     if (t > cs.max_time_s || (stop_until >= 0.0 && t >= stop_until)) break;
     const StateBox pose = sensor.measure(plant.state());
+    const double cpu_begin = cs.time_cycles ? thread_cpu_us() : 0.0;
     const auto t_begin = std::chrono::steady_clock::now();
     const tracking::CycleReport rep = tracker.cycle(pose, t, t + period);
     if (cs.time_cycles) {
       const std::chrono::duration<double, std::micro> us =
           std::chrono::steady_clock::now() - t_begin;
       r.cycle_us.push_back(us.count());
+      r.cycle_cpu_us.push_back(thread_cpu_us() - cpu_begin);
     }
     if (rep.command) {
       const tracking::TrackerCommand& c = *rep.command;

@@ -43,7 +43,9 @@ struct ClosedLoopResult {
   Eigen::Vector3d min_margin_state = Eigen::Vector3d::Zero();  ///< and where
   Eigen::Vector3d final_state = Eigen::Vector3d::Zero();
   tracking::TrackerCounters counters;
-  std::vector<double> cycle_us;  ///< per-cycle wall-clock time if time_cycles
+  std::vector<double> cycle_us;      ///< per-cycle wall-clock time [us] if time_cycles
+  std::vector<double> cycle_cpu_us;  ///< per-cycle thread CPU time [us] if time_cycles (immune
+                                     ///< to preemption by other processes on a shared machine)
 };
 
 /// One line with the outcome and the tracker's counters (for test logs and the benchmark).
