@@ -28,3 +28,9 @@ vtt_add_test(ros2_qos_yaml_test
   SOURCES qos_yaml_test.cpp
   LIBS vtt::ros2_bag
   LABELS unit)
+
+vtt_add_test(ros2_rviz_config_test
+  SOURCES rviz_config_test.cpp
+  LIBS vtt::dds_transport yaml-cpp
+  LABELS unit)
+target_compile_definitions(ros2_rviz_config_test PRIVATE VTT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

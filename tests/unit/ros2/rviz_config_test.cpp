@@ -1,0 +1,79 @@
+// config/rviz/vtt.rviz: parses, fixed frame "map", every display subscribes to a topic vtt
+// publishes with QoS that matches the publisher's profile in config/qos/vtt.yaml (rviz would
+// otherwise show nothing, silently), and the planner's marker namespaces are all listed.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <set>
+#include <string>
+
+#include "dds/transport/qos_profiles.hpp"
+
+namespace vtt::ros2 {
+namespace {
+
+const std::string kRoot = VTT_TEST_SOURCE_DIR;
+
+// Topic -> the QoS profile its publisher offers (config/qos/vtt.yaml) and its message type.
+struct Offer {
+  std::string profile;
+  std::string display_class;
+};
+const std::map<std::string, Offer> kOffers = {
+    {"/vtt/planner/markers", {"markers", "rviz_default_plugins/MarkerArray"}},
+    {"/vtt/tracker/markers", {"markers", "rviz_default_plugins/MarkerArray"}},
+    {"/vtt/pose_midpoint", {"default", "rviz_default_plugins/Pose"}},
+};
+
+// A request matches an offer unless it asks for more (ros2-interop.md's compatibility rules).
+bool compatible(const YAML::Node& topic, const dds::QosProfile& offer) {
+  const auto reliability = topic["Reliability Policy"].as<std::string>();
+  const auto durability = topic["Durability Policy"].as<std::string>();
+  const bool reliable_ok =
+      reliability == "Best Effort" || offer.reliability == dds::Reliability::kReliable;
+  const bool durable_ok =
+      durability == "Volatile" || offer.durability == dds::Durability::kTransientLocal;
+  return reliable_ok && durable_ok;
+}
+
+TEST(RvizConfig, DisplaysMatchVttTopicsAndQos) {
+  const YAML::Node root = YAML::LoadFile(kRoot + "/config/rviz/vtt.rviz");
+  const YAML::Node manager = root["Visualization Manager"];
+  EXPECT_EQ(manager["Global Options"]["Fixed Frame"].as<std::string>(), "map");
+  const auto profiles = dds::load_qos_profiles(kRoot + "/config/qos/vtt.yaml");
+  std::set<std::string> seen;
+  for (const auto& display : manager["Displays"]) {
+    if (!display["Topic"]) {
+      continue;
+    }
+    const auto topic = display["Topic"]["Value"].as<std::string>();
+    const auto it = kOffers.find(topic);
+    ASSERT_NE(it, kOffers.end()) << "display on a topic vtt does not publish: " << topic;
+    EXPECT_EQ(display["Class"].as<std::string>(), it->second.display_class) << topic;
+    EXPECT_TRUE(compatible(display["Topic"], profiles.at(it->second.profile))) << topic;
+    EXPECT_TRUE(display["Enabled"].as<bool>()) << topic;
+    seen.insert(topic);
+  }
+  EXPECT_EQ(seen.size(), kOffers.size());
+}
+
+TEST(RvizConfig, PlannerAndTrackerNamespacesAreListed) {
+  const YAML::Node root = YAML::LoadFile(kRoot + "/config/rviz/vtt.rviz");
+  std::map<std::string, std::set<std::string>> namespaces;
+  for (const auto& display : root["Visualization Manager"]["Displays"]) {
+    if (display["Namespaces"]) {
+      for (const auto& ns : display["Namespaces"]) {
+        namespaces[display["Topic"]["Value"].as<std::string>()].insert(ns.first.as<std::string>());
+      }
+    }
+  }
+  EXPECT_EQ(
+      namespaces["/vtt/planner/markers"],
+      (std::set<std::string>{"workspace", "obstacles", "goal", "initial", "tube", "tube_centres"}));
+  EXPECT_EQ(namespaces["/vtt/tracker/markers"],
+            (std::set<std::string>{"pose_enclosure", "reference", "horizon_enclosure"}));
+}
+
+}  // namespace
+}  // namespace vtt::ros2
