@@ -38,6 +38,10 @@ IntegratorSettings ValidatorSettings::default_integrator_settings() {
   s.fixed_step = 0.02;
   s.min_step = 1e-4;
   s.max_steps = 1000;
+  // The plant may redraw (d, e) at any instant inside their bounds, so the check must hold for
+  // every bounded time-varying disturbance, not only for constant ones (a differential
+  // inclusion): with constant parameters a switching turn-rate error was seen to escape.
+  s.time_varying_parameters = {DubinsCar::kSpeedDisturbance, DubinsCar::kTurnDisturbance};
   return s;
 }
 

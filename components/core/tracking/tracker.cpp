@@ -9,7 +9,9 @@ namespace vtt::tracking {
 
 namespace {
 
-constexpr std::size_t kSentHistory = 4;
+// Commands remembered: enough that every command whose window can still be open is known
+// (horizon / period + 2 with the defaults: 0.1 s / 0.02 s + 2 = 7).
+constexpr std::size_t kSentHistory = 8;
 
 const Tube& checked_tube(const Tube& tube) {
   if (tube.boxes.empty()) throw std::invalid_argument("tracker: the tube has no boxes");
@@ -79,6 +81,21 @@ const Tracker::Sent* Tracker::in_force(double t, bool left_limit) const {
 }
 
 void Tracker::build_prefix(double t_p, double t_s) {
+  prefix_.clear();
+  if (settings_.uncertain_prefix) {
+    // Any command whose window meets [t_p, t_s] may be the one applied (a later one may have been
+    // refused by the plant), or none (braked): one segment with the hull of their controls and 0.
+    Interval v(0.0), u(0.0);
+    for (const Sent& c : sent_) {
+      if (c.start_s < t_s && c.start_s + c.horizon_s > t_p) {
+        v = hull(v, Interval(c.v));
+        u = hull(u, Interval(c.u));
+      }
+    }
+    const bool braked = v == Interval(0.0) && u == Interval(0.0);
+    if (t_s > t_p) prefix_.push_back(Segment{v, u, t_s - t_p, braked});
+    return;
+  }
   // Cut [t_p, t_s] at every start and expiry of the commands sent; on each piece one command (or
   // none: braked) is in force.
   std::array<double, 2 * kSentHistory + 2> cuts{};
@@ -91,7 +108,6 @@ void Tracker::build_prefix(double t_p, double t_s) {
   }
   cuts[n++] = t_s;
   std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(n));
-  prefix_.clear();
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double a = cuts[k], b = cuts[k + 1];
     if (!(b > a)) continue;
@@ -220,7 +236,7 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
     report.status = arrived_ ? CycleStatus::kFinished : CycleStatus::kHalted;
     return report;
   }
-  if (contradicts_enclosure(pose, pose_time_s)) {
+  if (!settings_.uncertain_prefix && contradicts_enclosure(pose, pose_time_s)) {
     ++counters_.model_violations;
     halted_ = true;
     report.reason = "pose disjoint from the validated enclosure: the plant is outside the model";

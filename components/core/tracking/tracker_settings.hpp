@@ -32,6 +32,13 @@ struct TrackerSettings {
   double replan_distance_m = 0.06;
   double replan_remaining_s = 0.1;
 
+  /// false: the commands the tracker returned are in force exactly as returned (in process).
+  /// true: the plant may have refused some (late arrival): the prefix from the pose to the new
+  /// command's start is validated under the hull of the controls of every command whose window
+  /// meets it and of the brake (v = u = 0) - the tracker process sets this. The model monitor is
+  /// off then (it needs to know which command ran).
+  bool uncertain_prefix = false;
+
   /// validator.cover.dims decides what "inside the tube" means everywhere (the tracker copies it
   /// into locator.dims and reference.dims).
   FeedbackSettings feedback;

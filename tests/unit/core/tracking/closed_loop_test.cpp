@@ -50,6 +50,17 @@ TEST(ClosedLoop, ReferenceScenarioTube) {
   run_starts(ts, ref.plan.tube, ref.scenario.goal, 20, 3);
 }
 
+TEST(ClosedLoop, ReferenceScenarioWithTheProcessPrefixRule) {
+  // The tracker process does not know whether the plant refused a command: it validates the
+  // prefix under the hull of the commands possibly in force (uncertain_prefix). Still arrives.
+  const test::ReferenceSetup& ref = test::reference_setup();
+  ASSERT_EQ(ref.plan.status, planning::PlannerStatus::kSolved) << ref.plan.message;
+  tracking::TrackerSettings ts;
+  tracking::apply_scenario(ref.scenario, ts);
+  ts.uncertain_prefix = true;
+  run_starts(ts, ref.plan.tube, ref.scenario.goal, 6, 4);
+}
+
 TEST(ClosedLoop, ReferenceScenarioStartCornersAdversarial) {
   const test::ReferenceSetup& ref = test::reference_setup();
   ASSERT_EQ(ref.plan.status, planning::PlannerStatus::kSolved) << ref.plan.message;
