@@ -10,7 +10,7 @@ namespace {
 std::string path_parameter(const config::ParameterSet& p, std::string_view name, bool required) {
   const config::Parameter* parameter = p.find(name);
   if (parameter == nullptr) return required ? p.required<std::string>(name) : std::string();
-  const std::string value = p.required<std::string>(name);
+  std::string value = p.required<std::string>(name);
   if (value.empty()) {
     if (required) p.fail(*parameter, "expected a file path, got an empty string");
     return value;

@@ -74,7 +74,7 @@ planning::PlanEdge read_edge(const ConfigNode& node, std::size_t box_count) {
   e.first_box = node.required<int>("first_box");
   e.box_count = node.required<int>("box_count");
   if (e.first_box < 0 || e.box_count < 1 ||
-      static_cast<std::size_t>(e.first_box + e.box_count) >= box_count) {
+      static_cast<std::size_t>(e.first_box) + static_cast<std::size_t>(e.box_count) >= box_count) {
     node.fail("first_box/box_count outside the tube's boxes");
   }
   e.chained = node.required<bool>("chained");

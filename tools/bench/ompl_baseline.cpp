@@ -30,7 +30,7 @@ double box_distance(double v, const Interval& i) {
 // distance < threshold, and the distance inside the box is exactly 0 (ompl-facts).
 class GoalBox : public ob::GoalRegion {
  public:
-  GoalBox(const ob::SpaceInformationPtr& si, PlanarBox box) : ob::GoalRegion(si), box_(box) {
+  GoalBox(const ob::SpaceInformationPtr& si, const PlanarBox& box) : ob::GoalRegion(si), box_(box) {
     setThreshold(1e-9);
   }
   double distanceGoal(const ob::State* st) const override {
