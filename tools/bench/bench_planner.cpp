@@ -24,7 +24,9 @@ constexpr const char* kUsage =
     "  process because libompl's assertions abort now and then). Times are wall-clock\n"
     "  (steady_clock) of the search alone. --json prints one object per seed:\n"
     "  {\"seed\", \"status\", \"plan_ms\", \"iterations\", \"boxes\", \"ompl_ms\", ...}.\n"
-    "  --enclosure overrides the scenario's planner.enclosure (edge enclosure method).\n";
+    "  --enclosure overrides the scenario's planner.enclosure (edge enclosure method).\n"
+    "  --repeat R runs each seed R times (both planners) and reports the median time (the\n"
+    "  plans are identical: same seed, same tube), which damps the noise of a loaded machine.\n";
 
 struct Options {
   std::string scenario = std::string(VTT_SOURCE_DIR) + "/config/scenarios/reference.yaml";
@@ -33,6 +35,7 @@ struct Options {
   bool json = false, ompl = true;
   double ompl_timeout_s = 10;
   std::string enclosure;  // empty: the scenario's
+  int repeat = 1;
 };
 
 struct Row {
@@ -60,6 +63,8 @@ Options parse(int argc, char** argv) {
       o.seeds = std::stoi(value());
     } else if (a == "--first-seed") {
       o.first_seed = std::stoull(value());
+    } else if (a == "--repeat") {
+      o.repeat = std::max(1, std::stoi(value()));
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--no-ompl") {
@@ -92,18 +97,27 @@ void box_stats(Row& r) {
   }
 }
 
+double median(std::vector<double> v);
+
 Row run_seed(const vtt::Scenario& base, std::uint64_t seed, const Options& o) {
   vtt::Scenario s = base;
   s.planner.seed = seed;
   Row r;
   r.seed = seed;
-  vtt::planning::BoxRrt planner = vtt::planning::make_box_rrt(s);
-  const auto t0 = std::chrono::steady_clock::now();
-  r.plan = planner.solve(vtt::planning::make_termination(s.planner));
-  r.plan_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<double> ms, ompl_ms;
+  for (int k = 0; k < o.repeat; ++k) {
+    vtt::planning::BoxRrt planner = vtt::planning::make_box_rrt(s);
+    const auto t0 = std::chrono::steady_clock::now();
+    r.plan = planner.solve(vtt::planning::make_termination(s.planner));
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (!o.ompl) continue;
+    r.ompl = vtt::bench::run_ompl_rrt(s, seed, o.ompl_timeout_s);
+    if (r.ompl.status == "solved") ompl_ms.push_back(r.ompl.plan_ms);
+  }
+  r.plan_ms = median(ms);
+  if (!ompl_ms.empty()) r.ompl.plan_ms = median(ompl_ms);
   box_stats(r);
-  if (o.ompl) r.ompl = vtt::bench::run_ompl_rrt(s, seed, o.ompl_timeout_s);
   return r;
 }
 

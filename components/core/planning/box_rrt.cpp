@@ -17,7 +17,15 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
+// To (-pi, pi]. The nearest-neighbour scan calls this for every node: a loop over the few turns
+// a heading accumulates is several times cheaper than std::remainder (a third of the planning
+// time on the reference scenario when it was used).
+double wrap_angle(double a) {
+  if (!std::isfinite(a)) return a;
+  while (a > kPi) a -= 2.0 * kPi;
+  while (a <= -kPi) a += 2.0 * kPi;
+  return a;
+}
 
 bool bounded(const StateBox& b) {
   return !is_empty(b) && b(0).is_bounded() && b(1).is_bounded() && b(2).is_bounded();
@@ -158,9 +166,13 @@ std::optional<PlanResult> BoxRrt::check_problem() const {
 }
 
 double BoxRrt::distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  return std::sqrt(distance_sq(a, b));
+}
+
+double BoxRrt::distance_sq(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
   const double dx = a(0) - b(0), dy = a(1) - b(1);
   const double dth = params_.heading_weight * wrap_angle(a(2) - b(2));
-  return std::sqrt(dx * dx + dy * dy + dth * dth);
+  return dx * dx + dy * dy + dth * dth;
 }
 
 double BoxRrt::distance_to_goal(const Eigen::Vector3d& p) const {
@@ -183,7 +195,7 @@ int BoxRrt::nearest(const Eigen::Vector3d& q) const {
   int best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < tree_.size(); ++i) {
-    const double d = distance(tree_[i].nominal, q);
+    const double d = distance_sq(tree_[i].nominal, q);  // same order as distance(), no sqrt
     if (d < best_d) {
       best_d = d;
       best = static_cast<int>(i);

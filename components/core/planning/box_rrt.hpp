@@ -70,6 +70,7 @@ class BoxRrt {
   Eigen::Vector3d sample(Rng& rng) const;
   int nearest(const Eigen::Vector3d& q) const;
   double distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  double distance_sq(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   Extension extend(int from, const Eigen::Vector3d& target);
   bool try_edge(int from, Control c, Extension& out);
   StateBox margin_box(const Eigen::Vector3d& nominal) const;
