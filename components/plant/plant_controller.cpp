@@ -50,7 +50,7 @@ PlantController::PlantController(const ControllerSettings& settings, std::int64_
 
 std::vector<PlantEvent> PlantController::take_events() { return std::exchange(events_, {}); }
 
-void PlantController::event(bool warning, std::string text) {
+void PlantController::event(bool warning, const std::string& text) {
   std::ostringstream os;
   os.precision(3);
   os << std::fixed << "t=" << rel(time_ns_) << " s: " << text;
@@ -206,7 +206,7 @@ void PlantController::on_silence(Silence cause, std::int64_t now_ns) {
 
 StateBox PlantController::measure() {
   ++counters_.poses;
-  const StateBox enclosure = sensor_.measure(plant_.state());
+  StateBox enclosure = sensor_.measure(plant_.state());
   const bool idle = !commanded_at(time_ns_) && next_change_after(time_ns_) == kNever;
   if (!goal_reached_ && idle && subset_of(enclosure, settings_.goal)) {
     goal_reached_ = true;

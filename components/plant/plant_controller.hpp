@@ -106,7 +106,7 @@ class PlantController {
   void note_motion(std::int64_t t);
   void schedule(const Window& w);
   void prune(std::int64_t t);
-  void event(bool warning, std::string text);
+  void event(bool warning, const std::string& text);
 
   ControllerSettings settings_;
   std::int64_t epoch_ns_;

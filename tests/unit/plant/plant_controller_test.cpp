@@ -63,7 +63,7 @@ TEST(PlantController, DisturbedMotionStaysWithinTheBoundsOfTheDisturbance) {
   PlantController p(settings(plant::DisturbanceMode::kUniform), kEpoch);
   for (int k = 0; k < 10; ++k) {
     // Each arrives 10 ms before it starts, while its predecessor still runs: no gap.
-    const std::int64_t start = kEpoch + k * 100 * kMs;
+    const std::int64_t start = kEpoch + std::int64_t{k} * 100 * kMs;
     const std::int64_t now = k == 0 ? start : start - 10 * kMs;
     ASSERT_TRUE(p.on_command(make_command(k + 1, 0.5, 0.0, start, 100 * kMs, now), now).accepted());
   }

@@ -1,0 +1,111 @@
+// The main demo as real processes: planner, tracker and plant started by vtt_launch from the
+// bringup files, for each vendor mix, watched by the demo monitor on the ground-truth, pose,
+// command and status topics. Passes only if the plant reported the goal, the true state was in
+// the tube on every ground-truth sample, no command deadline was missed, and the launch was
+// clean (every process exited, and on SIGINT).
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../launch/launcher_process.hpp"
+#include "../launch/temp_dir.hpp"
+#include "demo_monitor/demo_monitor.hpp"
+#include "demo_monitor/figure6.hpp"
+#include "demo_monitor/run_summary.hpp"
+
+namespace vtt::demo {
+namespace {
+
+using launch::testing::LauncherProcess;
+using launch::testing::TempDir;
+
+const std::string kSource = VTT_SOURCE_DIR;
+
+struct Mix {
+  const char* name;
+  const char* launch_file;
+  int domain;  // distinct per test, so ctest -j runs them side by side
+};
+
+/// The last `n` lines of a process's output, for failure messages.
+std::string tail(const std::string& text, std::size_t n = 60) {
+  std::size_t pos = text.size();
+  for (std::size_t k = 0; k <= n && pos != std::string::npos && pos > 0; ++k) {
+    pos = text.rfind('\n', pos - 1);
+  }
+  return pos == std::string::npos ? text : text.substr(pos + 1);
+}
+
+class DemoRun : public ::testing::TestWithParam<Mix> {};
+
+TEST_P(DemoRun, ReachesTheGoalInsideTheTubeWithoutDeadlineMisses) {
+  const Mix mix = GetParam();
+  const std::string vendor_xml = kSource + "/config/dds/loopback.{vendor}.xml";
+  ::setenv("ROS_DOMAIN_ID", std::to_string(mix.domain).c_str(), 1);
+  ::setenv("VTT_DDS_CONFIG", vendor_xml.c_str(), 1);
+  TempDir logs;
+  DemoMonitor monitor({{dds::Vendor::kCycloneDds, mix.domain, "demo_test", "/", vendor_xml},
+                       kSource + "/config/qos/vtt.yaml"});
+  LauncherProcess launch(VTT_LAUNCH_EXE, {"--timeout", "240", "--log-dir", logs.path(),
+                                          kSource + "/bringup/" + mix.launch_file});
+  const int status = launch.wait(300);
+  const RunRecord record = monitor.snapshot();
+  RunSummary s = summarize(record);
+  s.launcher_exit = status;
+  s.vendors = mix.launch_file;
+
+  // Kept for a look after the test: build/.../demo/<mix>/summary.json, fig6.png.
+  const std::filesystem::path out = std::filesystem::path(VTT_TEST_OUTPUT_DIR) / mix.name;
+  std::filesystem::create_directories(out);
+  std::ofstream(out / "summary.json") << to_json(s);
+  if (record.tube) write_figure6(record, (out / "fig6.png").string(), mix.launch_file);
+  RecordProperty("truth_samples", std::to_string(s.truth_samples));
+  RecordProperty("robot_time_s", std::to_string(s.duration_s));
+  RecordProperty("min_margin_m", std::to_string(s.min_margin_m));
+  RecordProperty("commands_accepted", std::to_string(s.commands_accepted));
+
+  const std::string context = to_text(s) + "\n--- launcher stderr (tail) ---\n" +
+                              tail(launch.err()) + "\n--- launcher stdout (tail) ---\n" +
+                              tail(launch.out());
+  EXPECT_EQ(status, 0) << context;
+  EXPECT_TRUE(s.goal_reached) << context;
+  ASSERT_TRUE(record.tube.has_value()) << context;
+  EXPECT_GT(s.truth_samples, 100u) << context;
+  EXPECT_EQ(s.truth_outside, 0u) << "first exit at " << s.first_outside_s << " s\n" << context;
+  EXPECT_TRUE(s.always_inside_tube) << context;
+  EXPECT_EQ(s.command_deadline_misses, 0u) << context;
+  EXPECT_EQ(s.commands_refused, 0u) << context;
+  EXPECT_GT(s.commands_accepted, 10u) << context;
+  EXPECT_EQ(launch::testing::count_of(launch.err(), "SIGTERM"), 0) << "a node needed SIGTERM\n"
+                                                                   << context;
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, DemoRun,
+                         ::testing::Values(Mix{"cyclonedds", "demo_cyclonedds.launch.yaml", 151},
+                                           Mix{"fastdds", "demo_fastdds.launch.yaml", 152},
+                                           Mix{"mixed", "demo_mixed.launch.yaml", 153}),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(DemoProgram, RunsTheDefaultDemoAndWritesSummaryAndFigure) {
+  TempDir out;
+  const std::string vendor_xml = kSource + "/config/dds/loopback.{vendor}.xml";
+  LauncherProcess demo(VTT_DEMO_EXE, {"--out", out.path(), "--domain", "154", "--dds-config",
+                                      vendor_xml, "--timeout", "240"});
+  const int status = demo.wait(300);
+  std::ifstream json(out.file("summary.json"));
+  std::stringstream text;
+  text << json.rdbuf();
+  const std::string context = text.str() + "\n" + tail(demo.out()) + "\n" + tail(demo.err());
+  EXPECT_EQ(status, 0) << context;
+  EXPECT_NE(text.str().find("\"success\": true"), std::string::npos) << context;
+  EXPECT_NE(demo.out().find("[demo] t "), std::string::npos) << "no progress line\n" << context;
+  EXPECT_NE(demo.out().find("results in " + out.path()), std::string::npos) << context;
+  EXPECT_GT(std::filesystem::file_size(out.file("fig6.svg")), 1000u);
+  EXPECT_GT(std::filesystem::file_size(out.file("fig6.png")), 1000u);
+}
+
+}  // namespace
+}  // namespace vtt::demo

@@ -1,0 +1,80 @@
+#include "demo_monitor/node_status.hpp"
+
+#include "plant/command_gate.hpp"
+#include "plant/plant_topics.hpp"
+
+namespace vtt::demo {
+
+namespace {
+
+// The tracker's status keys (components/tracker). Kept here, not included, so the monitor
+// builds and reports even when the tracker's status changes shape: missing keys read as 0.
+constexpr std::string_view kTrackerCommandsSent = "commands_sent";
+constexpr std::string_view kTrackerPoseDeadlineMisses = "pose_deadline_misses";
+constexpr std::string_view kTrackerLevelPrefix = "commands_by_level.";
+constexpr std::string_view kPlannerPlanId = "plan_id";
+
+/// "/plant", "/ns/plant": the status name is the node's fully qualified name.
+bool names_node(const std::string& status_name, std::string_view node) {
+  return status_name.ends_with("/" + std::string(node));
+}
+
+}  // namespace
+
+const msg::DiagnosticStatus* find_status(const RunRecord& record, NodeRole role) {
+  const std::string_view node = role == NodeRole::kPlanner   ? "planner"
+                                : role == NodeRole::kTracker ? "tracker"
+                                                             : "plant";
+  for (const auto& [name, status] : record.status) {
+    if (names_node(name, node)) return &status;
+  }
+  return nullptr;
+}
+
+NodeCounters node_counters(const RunRecord& record) {
+  namespace k = plant_node::status_key;
+  NodeCounters c;
+  if (const msg::DiagnosticStatus* p = find_status(record, NodeRole::kPlant)) {
+    c.plant_seen = true;
+    c.goal_reached = status_value(*p, k::kGoalReached) == "true";
+    c.plant_state = status_value(*p, k::kState).value_or("");
+    c.commands_received = status_count(*p, k::kReceived);
+    c.commands_accepted = status_count(*p, k::kAccepted);
+    c.commands_refused = status_count(*p, k::kRefused);
+    for (int r = 0; r < plant_node::kRefusalKinds; ++r) {
+      const std::string name(plant_node::to_string(static_cast<plant_node::Refusal>(r)));
+      c.refused_by_reason.emplace_back(name,
+                                       status_count(*p, std::string(k::kRefusedPrefix) + name));
+    }
+    c.command_deadline_misses = status_count(*p, k::kDeadlineMisses);
+    c.safe_stops = status_count(*p, k::kSafeStops);
+    c.tracker_lost = status_count(*p, k::kTrackerLost);
+  }
+  if (const msg::DiagnosticStatus* t = find_status(record, NodeRole::kTracker)) {
+    c.tracker_seen = true;
+    c.commands_sent = status_count(*t, kTrackerCommandsSent);
+    c.pose_deadline_misses = status_count(*t, kTrackerPoseDeadlineMisses);
+    for (const msg::KeyValue& kv : t->values) {
+      if (kv.key.starts_with(kTrackerLevelPrefix)) {
+        c.fallbacks.emplace_back(kv.key.substr(kTrackerLevelPrefix.size()),
+                                 status_count(*t, kv.key));
+      }
+    }
+  }
+  if (const msg::DiagnosticStatus* pl = find_status(record, NodeRole::kPlanner)) {
+    c.planner_seen = true;
+    c.plan_id = status_count(*pl, kPlannerPlanId);
+  }
+  return c;
+}
+
+std::string fallback_text(const NodeCounters& c) {
+  std::string s;
+  for (const auto& [level, n] : c.fallbacks) {
+    if (!s.empty()) s += "/";
+    s += std::to_string(n);
+  }
+  return s;
+}
+
+}  // namespace vtt::demo

@@ -1,0 +1,141 @@
+#include "demo_monitor/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "demo_monitor/node_status.hpp"
+#include "demo_monitor/tube_containment.hpp"
+
+namespace vtt::demo {
+
+namespace {
+
+void check_truth(const RunRecord& record, RunSummary& s) {
+  s.truth_samples = record.truth.size();
+  if (!record.tube || record.truth.empty()) return;
+  TubeContainment tube(*record.tube);
+  const std::int64_t t0 = record.truth.front().stamp_ns;
+  double min_margin = 1e300;
+  for (std::size_t i = 0; i < record.truth.size(); ++i) {
+    const TruthSample& x = record.truth[i];
+    const Containment c = tube.locate(x.x, x.y, x.theta);
+    if (!c.box) {
+      if (s.truth_outside++ == 0) s.first_outside_s = static_cast<double>(x.stamp_ns - t0) * 1e-9;
+    } else {
+      min_margin = std::min(min_margin, c.margin_m);
+    }
+    if (i > 0) {
+      const double gap = static_cast<double>(x.stamp_ns - record.truth[i - 1].stamp_ns) * 1e-9;
+      s.max_truth_gap_s = std::max(s.max_truth_gap_s, gap);
+    }
+  }
+  s.min_margin_m = s.truth_outside == s.truth_samples ? -1.0 : min_margin;
+  s.always_inside_tube = s.truth_outside == 0;
+}
+
+void json_string(std::ostringstream& os, const std::string& text) {
+  os << '"';
+  for (const char ch : text) {
+    if (ch == '"' || ch == '\\') {
+      os << '\\' << ch;
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      os << "\\u00"
+         << "0123456789abcdef"[(ch >> 4) & 0xf] << "0123456789abcdef"[ch & 0xf];
+    } else {
+      os << ch;
+    }
+  }
+  os << '"';
+}
+
+void json_counts(std::ostringstream& os,
+                 const std::vector<std::pair<std::string, std::uint64_t>>& counts) {
+  os << '{';
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (i > 0) os << ", ";
+    json_string(os, counts[i].first);
+    os << ": " << counts[i].second;
+  }
+  os << '}';
+}
+
+}  // namespace
+
+RunSummary summarize(const RunRecord& record) {
+  RunSummary s;
+  check_truth(record, s);
+  s.tubes_received = record.tubes_received;
+  if (record.tube) {
+    s.tube_boxes = record.tube->boxes.size();
+    s.plan_id = record.tube->plan_id;
+  }
+  const NodeCounters c = node_counters(record);
+  s.goal_reached = c.goal_reached;
+  s.commands_sent = c.commands_sent;
+  s.commands_seen = record.commands_seen;
+  s.commands_received = c.commands_received;
+  s.commands_accepted = c.commands_accepted;
+  s.commands_refused = c.commands_refused;
+  s.refused_by_reason = c.refused_by_reason;
+  s.command_deadline_misses = c.command_deadline_misses;
+  s.pose_deadline_misses = c.pose_deadline_misses;
+  s.safe_stops = c.safe_stops;
+  s.fallbacks = c.fallbacks;
+  if (record.first_motion_ns != 0) {
+    s.duration_s = static_cast<double>(record.last_truth_ns - record.first_motion_ns) * 1e-9;
+  }
+  return s;
+}
+
+std::string to_json(const RunSummary& s) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "{\n  \"success\": " << (s.success() ? "true" : "false")
+     << ",\n  \"goal_reached\": " << (s.goal_reached ? "true" : "false")
+     << ",\n  \"always_inside_tube\": " << (s.always_inside_tube ? "true" : "false")
+     << ",\n  \"truth_samples\": " << s.truth_samples
+     << ",\n  \"truth_outside\": " << s.truth_outside << ",\n  \"min_margin_m\": " << s.min_margin_m
+     << ",\n  \"max_truth_gap_s\": " << s.max_truth_gap_s << ",\n  \"tube_boxes\": " << s.tube_boxes
+     << ",\n  \"plan_id\": " << s.plan_id << ",\n  \"commands_sent\": " << s.commands_sent
+     << ",\n  \"commands_seen\": " << s.commands_seen
+     << ",\n  \"commands_received\": " << s.commands_received
+     << ",\n  \"commands_accepted\": " << s.commands_accepted
+     << ",\n  \"commands_refused\": " << s.commands_refused << ",\n  \"refused_by_reason\": ";
+  json_counts(os, s.refused_by_reason);
+  os << ",\n  \"command_deadline_misses\": " << s.command_deadline_misses
+     << ",\n  \"pose_deadline_misses\": " << s.pose_deadline_misses
+     << ",\n  \"deadline_misses\": " << s.command_deadline_misses + s.pose_deadline_misses
+     << ",\n  \"safe_stops\": " << s.safe_stops << ",\n  \"fallbacks_per_level\": ";
+  json_counts(os, s.fallbacks);
+  os << ",\n  \"duration_s\": " << s.duration_s << ",\n  \"wall_time_s\": " << s.wall_time_s
+     << ",\n  \"launcher_exit\": " << s.launcher_exit << ",\n  \"vendors\": ";
+  json_string(os, s.vendors);
+  os << "\n}\n";
+  return os.str();
+}
+
+std::string to_text(const RunSummary& s) {
+  std::ostringstream os;
+  os.precision(3);
+  os << (s.success() ? "SUCCESS" : "FAILURE") << ": goal "
+     << (s.goal_reached ? "reached" : "NOT reached") << "; true state "
+     << (s.always_inside_tube ? "inside the tube on every sample" : "NOT always inside the tube")
+     << " (" << s.truth_samples - s.truth_outside << "/" << s.truth_samples
+     << " ground-truth samples inside, smallest margin " << s.min_margin_m << " m)\n";
+  os << "  tube: " << s.tube_boxes << " boxes, plan " << s.plan_id << "; robot time "
+     << s.duration_s << " s, wall time " << s.wall_time_s << " s\n";
+  os << "  commands: sent " << s.commands_sent << ", accepted " << s.commands_accepted
+     << ", refused " << s.commands_refused;
+  for (const auto& [reason, n] : s.refused_by_reason) {
+    if (n > 0) os << " " << reason << "=" << n;
+  }
+  os << "\n  deadline misses: command " << s.command_deadline_misses << ", pose "
+     << s.pose_deadline_misses << "; safe stops " << s.safe_stops << "\n  fallbacks per level:";
+  if (s.fallbacks.empty()) os << " (no tracker status)";
+  for (const auto& [level, n] : s.fallbacks) os << " " << level << "=" << n;
+  os << "\n  launcher exit status " << s.launcher_exit << "; " << s.vendors << "\n";
+  return os.str();
+}
+
+}  // namespace vtt::demo

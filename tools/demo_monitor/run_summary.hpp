@@ -1,0 +1,54 @@
+#pragma once
+/// The verdict on a run, computed from a RunRecord: the true state checked against the tube on
+/// every ground-truth sample, and the nodes' counters. Written as summary.json.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "demo_monitor/run_record.hpp"
+
+namespace vtt::demo {
+
+struct RunSummary {
+  bool goal_reached = false;        ///< the plant reported it (pose enclosure inside the goal)
+  bool always_inside_tube = false;  ///< a tube was received, samples exist, none outside
+  std::uint64_t truth_samples = 0;  ///< ground-truth samples checked
+  std::uint64_t truth_outside = 0;  ///< of them, outside every tube box
+  double first_outside_s = -1;      ///< time of the first one (s since the first sample)
+  double min_margin_m = -1;         ///< smallest distance of the truth to the tube's x/y faces
+  double max_truth_gap_s = 0;       ///< longest interval between consecutive samples
+  std::uint64_t tube_boxes = 0;
+  std::uint64_t plan_id = 0;
+  std::uint64_t tubes_received = 0;
+  std::uint64_t commands_sent = 0;      ///< by the tracker (its status)
+  std::uint64_t commands_seen = 0;      ///< on /vtt/cmd by the monitor
+  std::uint64_t commands_received = 0;  ///< by the plant
+  std::uint64_t commands_accepted = 0;
+  std::uint64_t commands_refused = 0;
+  std::vector<std::pair<std::string, std::uint64_t>> refused_by_reason;
+  std::uint64_t command_deadline_misses = 0;  ///< plant side, while commands were expected
+  std::uint64_t pose_deadline_misses = 0;     ///< tracker side
+  std::uint64_t safe_stops = 0;
+  std::vector<std::pair<std::string, std::uint64_t>> fallbacks;  ///< commands per level
+  double duration_s = 0;   ///< robot time from the first motion to the goal (or the last sample)
+  double wall_time_s = 0;  ///< the whole launch, as measured by the caller
+  int launcher_exit = -1;  ///< vtt_launch's exit status (-1: not launched by the monitor)
+  std::string vendors;     ///< e.g. "planner=fastdds tracker=cyclonedds plant=fastdds"
+
+  /// The demo's success rule: goal reached, always inside the tube, and (when the monitor ran
+  /// the launch) a clean launch.
+  bool success() const {
+    return goal_reached && always_inside_tube && (launcher_exit == 0 || launcher_exit == -1);
+  }
+};
+
+RunSummary summarize(const RunRecord& record);
+
+/// JSON object, keys in a fixed order (the summary.json format).
+std::string to_json(const RunSummary& s);
+
+/// Human-readable lines for the terminal.
+std::string to_text(const RunSummary& s);
+
+}  // namespace vtt::demo
