@@ -135,7 +135,7 @@ msg::ParticipantEntitiesInfo make_sample(int i) {
 }
 template <>
 msg::Tube make_sample(int i) {
-  return tube(i, static_cast<std::size_t>(3 + i));
+  return tube(i, static_cast<std::size_t>(i) + 3);
 }
 template <>
 msg::StateEnclosure make_sample(int i) {
@@ -193,9 +193,11 @@ bool corrupt(T& sample, Corruption c) {
   }
 }
 
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
 #define VTT_INSTANTIATE(T) template bool corrupt<T>(T&, Corruption);
 VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_INSTANTIATE)
 #undef VTT_INSTANTIATE
+// NOLINTEND(bugprone-macro-parentheses)
 
 Corruption parse_corruption(std::string_view text) {
   if (text == "none") return Corruption::kNone;

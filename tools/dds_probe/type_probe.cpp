@@ -146,6 +146,7 @@ class TypedProbe final : public TypeProbe {
 std::unique_ptr<TypeProbe> make_type_probe(const std::string& type, dds::Participant& participant,
                                            const dds::QosProfile& qos, const ProbeOptions& options,
                                            ProbeLog& log) {
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
 #define VTT_PROBE_TYPE(T)                                                         \
   if (type == std::string_view(msg::MessageTraits<T>::kRosName)                   \
                   .substr(msg::MessageTraits<T>::kRosName.rfind('/') + 1)) {      \
@@ -153,6 +154,7 @@ std::unique_ptr<TypeProbe> make_type_probe(const std::string& type, dds::Partici
   }
   VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_PROBE_TYPE)
 #undef VTT_PROBE_TYPE
+  // NOLINTEND(bugprone-macro-parentheses)
   throw std::invalid_argument("unknown type '" + type + "' (see --help)");
 }
 

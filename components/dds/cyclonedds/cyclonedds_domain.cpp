@@ -40,7 +40,7 @@ dds_entity_t create_domain(int id, const std::string& config_file) {
 
 }  // namespace
 
-CycloneDdsDomain::CycloneDdsDomain(int id, std::string config_file) : id_(id) {
+CycloneDdsDomain::CycloneDdsDomain(int id, const std::string& config_file) : id_(id) {
   const std::lock_guard<std::mutex> lock(registry_mutex());
   auto it = registry().find(id);
   if (it != registry().end()) {

@@ -14,7 +14,7 @@ class CycloneDdsDomain {
   /// Uses (or creates) domain `id` with `config_file` (empty: Cyclone's own CYCLONEDDS_URI or
   /// defaults). Throws std::runtime_error when Cyclone refuses the configuration, or when the
   /// domain is already in use in this process with a different configuration.
-  CycloneDdsDomain(int id, std::string config_file);
+  CycloneDdsDomain(int id, const std::string& config_file);
   ~CycloneDdsDomain();
   CycloneDdsDomain(const CycloneDdsDomain&) = delete;
   CycloneDdsDomain& operator=(const CycloneDdsDomain&) = delete;

@@ -14,7 +14,9 @@
 
 namespace vtt::dds::cyclonedds {
 
+// The destructor is virtual through WriterPort<T>, a dependent base clang-tidy cannot see into.
 template <class T>
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor)
 class CycloneDdsWriter final : public detail::WriterPort<T> {
   using Support = TypeSupport<T>;
 

@@ -28,6 +28,7 @@ std::unique_ptr<detail::ReaderPort> make_reader(
       std::move(events));
 }
 
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
 #define VTT_INSTANTIATE(T)                                                                         \
   template std::unique_ptr<detail::WriterPort<T>> make_writer<T>(                                  \
       const std::shared_ptr<detail::ParticipantPort>&, const detail::EndpointSpec&, WriterEvents); \
@@ -36,5 +37,6 @@ std::unique_ptr<detail::ReaderPort> make_reader(
       detail::SampleCallback<T>, ReaderEvents);
 VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_INSTANTIATE)
 #undef VTT_INSTANTIATE
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // namespace vtt::dds::fastdds

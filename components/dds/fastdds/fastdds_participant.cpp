@@ -89,8 +89,7 @@ fdds::Topic* FastDdsParticipant::acquire_topic(const std::string& name,
     ++it->second.users;
     return it->second.topic;
   }
-  fdds::TypeSupport registered = type;
-  const auto rc = registered.register_type(participant_);
+  const auto rc = type.register_type(participant_);
   if (rc != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
       participant_->find_type(type.get_type_name()).empty()) {
     throw std::runtime_error("fastdds: cannot register type " + type.get_type_name());

@@ -25,7 +25,10 @@ void FastDdsReaderListener::on_subscription_matched(fdds::DataReader* /*reader*/
 
 void FastDdsReaderListener::on_requested_deadline_missed(
     fdds::DataReader* /*reader*/, const eprosima::fastrtps::RequestedDeadlineMissedStatus& s) {
-  gate_.pass([&] { edge_.event(&ReaderEvents::deadline_missed, CountStatus{s.total_count}); });
+  gate_.pass([&] {
+    edge_.event(&ReaderEvents::deadline_missed,
+                CountStatus{static_cast<std::int32_t>(s.total_count)});
+  });
 }
 
 void FastDdsReaderListener::on_liveliness_changed(
@@ -40,13 +43,16 @@ void FastDdsReaderListener::on_requested_incompatible_qos(
     fdds::DataReader* /*reader*/, const fdds::RequestedIncompatibleQosStatus& s) {
   gate_.pass([&] {
     edge_.event(&ReaderEvents::incompatible_qos,
-                IncompatibleQosStatus{policy_name(s.last_policy_id), s.total_count});
+                IncompatibleQosStatus{policy_name(s.last_policy_id),
+                                      static_cast<std::int32_t>(s.total_count)});
   });
 }
 
 void FastDdsReaderListener::on_sample_lost(fdds::DataReader* /*reader*/,
                                            const fdds::SampleLostStatus& s) {
-  gate_.pass([&] { edge_.event(&ReaderEvents::sample_lost, CountStatus{s.total_count}); });
+  gate_.pass([&] {
+    edge_.event(&ReaderEvents::sample_lost, CountStatus{static_cast<std::int32_t>(s.total_count)});
+  });
 }
 
 }  // namespace vtt::dds::fastdds

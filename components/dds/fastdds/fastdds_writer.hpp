@@ -13,7 +13,9 @@
 
 namespace vtt::dds::fastdds {
 
+// The destructor is virtual through WriterPort<T>, a dependent base clang-tidy cannot see into.
 template <class T>
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor)
 class FastDdsWriter final : public detail::WriterPort<T> {
   using Support = TypeSupport<T>;
 

@@ -26,6 +26,7 @@ std::unique_ptr<ReaderPort> make_reader_port(const std::shared_ptr<ParticipantPo
   return cyclonedds::make_reader<T>(participant, spec, std::move(on_sample), std::move(events));
 }
 
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
 #define VTT_INSTANTIATE(T)                                                             \
   template std::unique_ptr<WriterPort<T>> make_writer_port<T>(                         \
       const std::shared_ptr<ParticipantPort>&, const EndpointSpec&, WriterEvents);     \
@@ -34,5 +35,6 @@ std::unique_ptr<ReaderPort> make_reader_port(const std::shared_ptr<ParticipantPo
       ReaderEvents);
 VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_INSTANTIATE)
 #undef VTT_INSTANTIATE
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // namespace vtt::dds::detail
