@@ -132,6 +132,36 @@ TEST(ReferenceValidation, TwentySeedsProvedAndMonteCarloClean) {
               mc.escapes);
 }
 
+TEST(ReferenceValidation, BoxesContainTheTrackingRegionAroundTheNominal) {
+  // plan.hpp's promise to the tracker: at time t into edge i, every state whose heading is within
+  // margin.theta of the nominal heading and whose position is within margin - v t margin.theta
+  // (per axis) of the nominal position lies in the tube box of that instant.
+  const Scenario s = with_seed(3);
+  BoxRrt planner = make_box_rrt(s);
+  const PlanResult r = planner.solve(make_termination(s.planner));
+  ASSERT_EQ(r.status, PlannerStatus::kSolved);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const PoseHalfWidths& m = s.tracking_margin;
+  long long misses = 0, checks = 0;
+  for (const PlanEdge& e : r.edges) {
+    for (int k = 0; k < e.box_count; ++k) {
+      const StateBox& box = r.tube.boxes[e.first_box + k].state;
+      for (int q = 0; q < 200; ++q) {
+        const double t = e.step_s * (k + 0.5 * (unit(rng) + 1.0));
+        const Eigen::Vector3d n = dubins_nominal_flow(e.nominal_start, e.command, t);
+        const double rx = m.x - e.command.v * t * m.theta, ry = m.y - e.command.v * t * m.theta;
+        ASSERT_GT(std::min(rx, ry), 0.0);
+        Vec3L x;
+        x << n(0) + rx * unit(rng), n(1) + ry * unit(rng), n(2) + m.theta * unit(rng);
+        ++checks;
+        misses += !inside(box, x);
+      }
+    }
+  }
+  EXPECT_EQ(misses, 0) << "of " << checks;
+}
+
 TEST(ReferenceValidation, TaylorModelEnclosureTubesProvedAndMonteCarloClean) {
   // The same certificate built with the general validated integrator (core/ode, disturbances
   // time-varying) instead of the closed form: an independent enclosure method, same checks.
