@@ -1,6 +1,8 @@
 #include "demo_monitor/figure6.hpp"
 
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 
 #include "figure/canvas.hpp"
 #include "figure/scene.hpp"
@@ -34,6 +36,19 @@ void draw_true_path(figure::Canvas& canvas, const std::vector<TruthSample>& trut
   }
 }
 
+/// One line of coloured words at the top: what each colour is.
+void draw_legend(figure::Canvas& canvas) {
+  const std::pair<const char*, figure::Color> items[] = {
+      {"obstacles", figure::kObstacleRed}, {"goal", figure::kGoalBlue},
+      {"tube", figure::kTubeBlack},        {"pose enclosure centres", figure::kCentreGreen},
+      {"spline reference", kReferenceRed}, {"true path", kTruePath}};
+  double x = 22;
+  for (const auto& [label, color] : items) {
+    canvas.text(x, 15, label, 12, color);
+    x += 6.3 * static_cast<double>(std::string_view(label).size()) + 18;
+  }
+}
+
 }  // namespace
 
 void write_figure6(const RunRecord& record, const std::string& path, const std::string& caption) {
@@ -48,6 +63,7 @@ void write_figure6(const RunRecord& record, const std::string& path, const std::
   for (const Point2& p : record.pose_centres) canvas.dot(p.x, p.y, 1.6, figure::kCentreGreen);
   for (const Point2& p : record.reference_points) canvas.dot(p.x, p.y, 1.2, kReferenceRed);
   draw_true_path(canvas, record.truth);
+  draw_legend(canvas);
   figure::draw_caption(canvas, caption);
   canvas.finish();
 }
