@@ -4,3 +4,11 @@ vtt_add_test(dds_transport_config_test
   LABELS unit dds
   TIMEOUT 60)
 target_compile_definitions(dds_transport_config_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Real participants in one process (each vendor on its own domain id).
+vtt_add_test(dds_participant_test
+  SOURCES participant_test.cpp
+  LIBS vtt::dds vtt::dds_probe_samples
+  LABELS unit dds
+  TIMEOUT 120)
+target_compile_definitions(dds_participant_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
