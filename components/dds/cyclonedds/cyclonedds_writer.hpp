@@ -56,6 +56,9 @@ class CycloneDdsWriter final : public detail::WriterPort<T> {
     const WireSample<T> wire(sample);
     check(dds_write(writer_, &wire.get()), "write on '" + topic_name_ + "'");
   }
+  void assert_liveliness() override {
+    check(dds_assert_liveliness(writer_), "assert_liveliness on '" + topic_name_ + "'");
+  }
   std::int32_t matched_count() const override {
     dds_publication_matched_status_t status{};
     check(dds_get_publication_matched_status(writer_, &status), "matched status");

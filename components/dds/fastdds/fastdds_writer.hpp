@@ -56,6 +56,11 @@ class FastDdsWriter final : public detail::WriterPort<T> {
       throw std::runtime_error("fastdds: write refused on '" + topic_->get_name() + "'");
     }
   }
+  void assert_liveliness() override {
+    if (writer_->assert_liveliness() != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("fastdds: assert_liveliness failed on '" + topic_->get_name() + "'");
+    }
+  }
   std::int32_t matched_count() const override {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);

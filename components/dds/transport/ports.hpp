@@ -47,6 +47,8 @@ class WriterPort : public EndpointPort {
  public:
   /// Throws std::runtime_error when the vendor refuses the sample.
   virtual void write(const T& sample) = 0;
+  /// Asserts this writer's liveliness without writing (manual_by_topic liveliness).
+  virtual void assert_liveliness() = 0;
 };
 
 class ReaderPort : public EndpointPort {

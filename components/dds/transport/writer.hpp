@@ -18,7 +18,12 @@ class Writer {
 
   /// Publishes one sample. It is not validated here: validation is the readers' edge.
   /// Throws std::runtime_error if the vendor refuses it (e.g. a bounded field overflows).
+  /// Thread-safe: may be called from any thread, including another endpoint's callback.
   void write(const T& sample) { port_->write(sample); }
+
+  /// With `liveliness: manual_by_topic`, tells readers this writer is alive when there is
+  /// nothing to write (every write() asserts it too). Throws std::runtime_error on failure.
+  void assert_liveliness() { port_->assert_liveliness(); }
 
   /// Remote readers currently matched.
   std::int32_t matched_count() const { return port_->matched_count(); }

@@ -129,6 +129,38 @@ TEST_P(ParticipantTest, DeliversValidRejectsInvalidAndSurvivesThrowingCallback) 
   EXPECT_EQ(reader.rejected_count(), 1U);
 }
 
+// manual_by_topic liveliness: asserting keeps the writer alive without writing; stopping lets
+// the lease expire and the reader reports it not alive.
+TEST_P(ParticipantTest, ManualLivelinessAssertedThenLost) {
+  Participant p(options());
+  QosProfile q = reliable();
+  q.liveliness = Liveliness::kManualByTopic;
+  q.liveliness_lease = std::chrono::milliseconds(200);
+  std::mutex mutex;
+  std::condition_variable changed;
+  LivelinessChangedStatus last;
+  ReaderEvents events;
+  events.liveliness_changed = [&](const LivelinessChangedStatus& s) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    last = s;
+    changed.notify_all();
+  };
+  auto reader = p.create_reader<msg::StateEnclosure>("/pose", q, nullptr, events);
+  auto writer = p.create_writer<msg::StateEnclosure>("/pose", q);
+  const auto until = std::chrono::steady_clock::now() + seconds(20);
+  bool alive = false;
+  while (!alive && std::chrono::steady_clock::now() < until) {
+    writer.assert_liveliness();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const std::lock_guard<std::mutex> lock(mutex);
+    alive = last.alive_count == 1;
+  }
+  ASSERT_TRUE(alive) << "asserting liveliness never made the writer alive";
+  std::unique_lock<std::mutex> lock(mutex);
+  EXPECT_TRUE(changed.wait_for(lock, seconds(20), [&] { return last.not_alive_count == 1; }))
+      << "the lease expired without a liveliness change";
+}
+
 TEST_P(ParticipantTest, BadOptionsAreClearErrors) {
   ParticipantOptions bad_name = options("9lives");
   EXPECT_THROW(Participant{bad_name}, std::invalid_argument);
