@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
@@ -115,6 +116,14 @@ TEST_P(PlannerOverDds, LateJoinerGetsTheTubeAndSigintExitsZero) {
     EXPECT_EQ(got[0].boxes.back().state.x.upper, f.tube.boxes.back().state(0).upper());
     EXPECT_EQ(got[0].plan_id, f.tube.plan_id);
   }
+  // The Figure 5 tool, live from the topic, also joins late and still draws the tube.
+  auto fig = std::make_unique<LauncherProcess>(
+      VTT_FIGURE5_EXE,
+      std::vector<std::string>{"--live", "--dds", vendor, "--domain", std::to_string(domain),
+                               "--dds-config", xml, "--qos", kSource + "/config/qos/vtt.yaml",
+                               "--timeout", "20", "--out", dir.file("fig5")});
+  EXPECT_EQ(fig->wait(60), 0) << fig->err();
+  EXPECT_GT(std::filesystem::file_size(dir.file("fig5.png")), 1000U);
   p->signal(SIGINT);
   EXPECT_EQ(p->wait(30), 0) << p->err();
 }
