@@ -17,10 +17,12 @@ class CdrDecoder {
 
   DynamicValue message(const MsgSpec& spec, const std::string& path) {
     DynamicStruct fields;
-    fields.reserve(spec.fields.size());
+    fields.names.reserve(spec.fields.size());
+    fields.values.reserve(spec.fields.size());
     for (const auto& field : spec.fields) {
       const std::string child = path.empty() ? field.name : path + "." + field.name;
-      fields.emplace_back(field.name, this->field(field.type, child));
+      fields.names.push_back(field.name);
+      fields.values.push_back(this->field(field.type, child));
     }
     return {std::move(fields)};
   }

@@ -15,7 +15,12 @@ namespace vtt::ros2 {
 
 struct DynamicValue;
 using DynamicArray = std::vector<DynamicValue>;
-using DynamicStruct = std::vector<std::pair<std::string, DynamicValue>>;
+/// A message's fields in definition order: values[i] is the field called names[i]. (Two parallel
+/// vectors, not pairs: a pair of an incomplete type cannot sit in the variant below.)
+struct DynamicStruct {
+  std::vector<std::string> names;
+  std::vector<DynamicValue> values;
+};
 
 /// bool; signed integers (int8..int64) as int64; unsigned ones (uint8..uint64, byte, char) as
 /// uint64; float32/float64 as double (float32 exactly widened); strings; arrays; messages.

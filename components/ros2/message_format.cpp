@@ -11,8 +11,36 @@
 namespace vtt::ros2 {
 namespace {
 
+// The length of the UTF-8 sequence starting with `lead`, 0 for a byte that cannot start one.
+std::size_t utf8_length(unsigned char lead) {
+  if (lead < 0x80) return 1;
+  if ((lead & 0xE0U) == 0xC0U) return 2;
+  if ((lead & 0xF0U) == 0xE0U) return 3;
+  if ((lead & 0xF8U) == 0xF0U) return 4;
+  return 0;
+}
+
+// Valid UTF-8 without control characters: what PyYAML (allow_unicode, as ros2 topic echo
+// dumps) writes as is.
+bool printable_utf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto lead = static_cast<unsigned char>(s[i]);
+    const std::size_t n = utf8_length(lead);
+    if (lead < 0x20 || lead == 0x7f || n == 0 || i + n > s.size()) {
+      return false;
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0U) != 0x80U) {
+        return false;
+      }
+    }
+    i += n;
+  }
+  return true;
+}
+
 // A string yaml.dump would leave unquoted: no indicator at the start, no ": " or " #", no
-// surrounding blanks, printable ASCII, and not readable as another YAML type.
+// surrounding blanks, printable UTF-8, and not readable as another YAML type.
 bool plain_yaml_scalar(std::string_view s) {
   if (s.empty() || s.front() == ' ' || s.back() == ' ') {
     return false;
@@ -21,10 +49,8 @@ bool plain_yaml_scalar(std::string_view s) {
   if (kIndicators.find(s.front()) != std::string_view::npos) {
     return false;
   }
-  for (const char c : s) {
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
-      return false;
-    }
+  if (!printable_utf8(s)) {
+    return false;
   }
   if (s.find(": ") != std::string_view::npos || s.find(" #") != std::string_view::npos ||
       s.back() == ':') {
@@ -49,13 +75,8 @@ std::string yaml_string(std::string_view s) {
   if (plain_yaml_scalar(s)) {
     return std::string(s);
   }
-  bool printable = true;
-  for (const char c : s) {
-    printable =
-        printable && static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
-  }
   std::string out;
-  if (printable) {  // single quotes, '' for a quote
+  if (printable_utf8(s)) {  // single quotes, '' for a quote
     out = "'";
     for (const char c : s) {
       out += c == '\'' ? std::string("''") : std::string(1, c);
@@ -71,7 +92,7 @@ std::string yaml_string(std::string_view s) {
       out += c;
     } else if (c == '\n') {
       out += "\\n";
-    } else if (u < 0x20 || u >= 0x7f) {
+    } else if (u < 0x20 || u >= 0x7f) {  // not valid UTF-8 text: show the bytes
       out += "\\x";
       out += kHex[u >> 4U];
       out += kHex[u & 0xFU];
@@ -128,7 +149,7 @@ void append_yaml_array(std::string& out, const DynamicArray& items, const std::s
     out += indent + "-";
     if (is_struct(item)) {
       const auto& fields = std::get<DynamicStruct>(item.value);
-      if (fields.empty()) {
+      if (fields.names.empty()) {
         out += " {}\n";
       } else {
         out += " ";
@@ -145,11 +166,10 @@ void append_yaml_array(std::string& out, const DynamicArray& items, const std::s
 
 void append_yaml(std::string& out, const DynamicStruct& fields, const std::string& indent,
                  bool first_inline) {
-  bool first = true;
-  for (const auto& [name, value] : fields) {
-    out += (first && first_inline) ? "" : indent;
-    first = false;
-    out += name + ":";
+  for (std::size_t i = 0; i < fields.names.size(); ++i) {
+    const DynamicValue& value = fields.values[i];
+    out += (i == 0 && first_inline) ? "" : indent;
+    out += fields.names[i] + ":";
     if (is_struct(value)) {
       out += "\n";
       append_yaml(out, std::get<DynamicStruct>(value.value), indent + "  ", false);
@@ -215,11 +235,11 @@ void append_json(std::string& out, const DynamicValue& v) {
           out += ']';
         } else {
           out += '{';
-          for (std::size_t i = 0; i < x.size(); ++i) {
+          for (std::size_t i = 0; i < x.names.size(); ++i) {
             out += i == 0 ? "" : ",";
-            append_json_string(out, x[i].first);
+            append_json_string(out, x.names[i]);
             out += ':';
-            append_json(out, x[i].second);
+            append_json(out, x.values[i]);
           }
           out += '}';
         }
@@ -262,9 +282,9 @@ std::string python_float_repr(double value) {
     return out;
   }
   if (exponent < 0) {
-    return sign + "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+    return sign + "0." + std::string(static_cast<std::size_t>(-exponent) - 1, '0') + digits;
   }
-  const auto int_digits = static_cast<std::size_t>(exponent + 1);
+  const auto int_digits = static_cast<std::size_t>(exponent) + 1;
   if (digits.size() <= int_digits) {
     return sign + digits + std::string(int_digits - digits.size(), '0') + ".0";
   }

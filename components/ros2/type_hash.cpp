@@ -24,9 +24,8 @@ std::uint8_t scalar_type_id(const FieldType& type) {
     case Primitive::kInt8:
       return 2;
     case Primitive::kUint8:
+    case Primitive::kChar:  // .msg char is uint8 in IDL (rosidl_adapter)
       return 3;
-    case Primitive::kChar:
-      return 3;  // .msg char is uint8 in IDL (rosidl_adapter)
     case Primitive::kInt16:
       return 4;
     case Primitive::kUint16:

@@ -36,6 +36,7 @@ void print_endpoint(std::ostream& out, const ros2::RosEndpoint& e) {
 
 void print_endpoints(std::ostream& out, const std::vector<ros2::RosEndpoint>& list) {
   std::vector<std::pair<std::string, std::string>> lines;
+  lines.reserve(list.size());
   for (const auto& e : list) {
     lines.emplace_back(e.topic, e.type);
   }

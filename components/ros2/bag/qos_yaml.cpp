@@ -45,7 +45,7 @@ std::string policy(const YAML::Node& node, const std::string& where,
   if (!node) {
     throw std::invalid_argument(where + ": missing");
   }
-  const auto text = node.as<std::string>();
+  auto text = node.as<std::string>();
   if (!text.empty() && std::isdigit(static_cast<unsigned char>(text[0])) != 0) {
     const auto index = static_cast<std::size_t>(std::stoul(text));
     if (index >= by_int.size()) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "dds/fastdds/types/cdr.hpp"
@@ -55,6 +56,21 @@ struct TypedWriter final : RawWriter::Port {
   dds::Writer<T> writer;
 };
 
+// Calls visit(std::type_identity<T>{}) for the transport type whose ROS name is `ros_type`;
+// false when there is none.
+template <class Visit>
+bool visit_type(std::string_view ros_type, Visit visit) {
+  bool found = false;
+#define VTT_RAW_VISIT(T)                                       \
+  if (!found && ros_type == msg::MessageTraits<T>::kRosName) { \
+    found = true;                                              \
+    visit(std::type_identity<T>{});                            \
+  }
+  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_RAW_VISIT)
+#undef VTT_RAW_VISIT
+  return found;
+}
+
 [[noreturn]] void unsupported(std::string_view ros_type) {
   std::string known;
   for (const auto& t : raw_types()) {
@@ -83,15 +99,12 @@ bool is_raw_type(std::string_view ros_type) {
 RawReader::RawReader(dds::Participant& participant, std::string_view topic,
                      std::string_view ros_type, const dds::QosProfile& qos,
                      RawSampleCallback on_sample, dds::TopicNaming naming) {
-#define VTT_RAW_READER(T)                                                                        \
-  if (ros_type == msg::MessageTraits<T>::kRosName) {                                             \
-    port_ =                                                                                      \
-        std::make_unique<TypedReader<T>>(participant, topic, qos, std::move(on_sample), naming); \
-    return;                                                                                      \
+  const bool known = visit_type(ros_type, [&]<class T>(std::type_identity<T>) {
+    port_ = std::make_unique<TypedReader<T>>(participant, topic, qos, std::move(on_sample), naming);
+  });
+  if (!known) {
+    unsupported(ros_type);
   }
-  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_RAW_READER)
-#undef VTT_RAW_READER
-  unsupported(ros_type);
 }
 
 RawReader::~RawReader() = default;
@@ -104,14 +117,12 @@ std::uint64_t RawReader::rejected_count() const { return port_->rejected_count()
 RawWriter::RawWriter(dds::Participant& participant, std::string_view topic,
                      std::string_view ros_type, const dds::QosProfile& qos,
                      dds::TopicNaming naming) {
-#define VTT_RAW_WRITER(T)                                                      \
-  if (ros_type == msg::MessageTraits<T>::kRosName) {                           \
-    port_ = std::make_unique<TypedWriter<T>>(participant, topic, qos, naming); \
-    return;                                                                    \
+  const bool known = visit_type(ros_type, [&]<class T>(std::type_identity<T>) {
+    port_ = std::make_unique<TypedWriter<T>>(participant, topic, qos, naming);
+  });
+  if (!known) {
+    unsupported(ros_type);
   }
-  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_RAW_WRITER)
-#undef VTT_RAW_WRITER
-  unsupported(ros_type);
 }
 
 RawWriter::~RawWriter() = default;

@@ -27,7 +27,7 @@ struct WriterOptions {
   std::string profile = "ros2";
   std::string library = "vtt_bag 0.1";
   /// A chunk is closed once its records reach this many bytes (rosbag2's default is 768 KiB).
-  std::size_t chunk_size = 768 * 1024;
+  std::size_t chunk_size = std::size_t{768} * 1024;
 };
 
 class McapWriter {

@@ -124,5 +124,16 @@ TEST(MessageFormat, YamlQuotesWhatYamlWouldMisread) {
   EXPECT_NE(yaml.find("- level: 0\n"), std::string::npos) << yaml;
 }
 
+TEST(MessageFormat, Utf8PassesThroughInvalidBytesAreEscaped) {
+  msg::DiagnosticArray d;
+  d.status.resize(1);
+  d.status[0].name = "box \u00b5 \u2713";
+  d.status[0].message = std::string("bad \xff byte");
+  const auto yaml =
+      to_yaml(decode_cdr("diagnostic_msgs/msg/DiagnosticArray", dds::fastdds::serialize(d)));
+  EXPECT_NE(yaml.find("  name: box \u00b5 \u2713\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("  message: \"bad \\xFF byte\"\n"), std::string::npos) << yaml;
+}
+
 }  // namespace
 }  // namespace vtt::ros2

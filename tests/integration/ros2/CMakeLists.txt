@@ -1,0 +1,36 @@
+# What ROS 2 tools would see of vtt processes: vtt_ros against probe nodes (and the real nodes
+# when they exist), vtt_bag record/play, and the npm oracle on a recorded file. Loopback only.
+find_program(VTT_NODE node)
+if(TARGET vtt_ros AND TARGET vtt_bag AND TARGET vtt_dds_probe_test_support)
+  vtt_add_executable(vtt_ros2_probe
+    SOURCES ros2_probe.cpp
+    LIBS vtt::ros2_bridge vtt::ros2_graph vtt::dds_fastdds_types)
+  target_include_directories(vtt_ros2_probe PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
+
+  vtt_add_test(ros2_graph_test
+    SOURCES ros2_graph_test.cpp ros2_test_support.cpp
+    LIBS vtt_dds_probe_test_support vtt::ros2 vtt::dds_fastdds_types yaml-cpp
+    LABELS integration dds
+    TIMEOUT 600)
+  target_include_directories(ros2_graph_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
+  target_compile_definitions(ros2_graph_test PRIVATE
+    VTT_ROS="$<TARGET_FILE:vtt_ros>" VTT_BAG="$<TARGET_FILE:vtt_bag>"
+    VTT_ROS2_PROBE="$<TARGET_FILE:vtt_ros2_probe>")
+  add_dependencies(ros2_graph_test vtt_ros vtt_bag vtt_ros2_probe)
+
+  vtt_add_test(ros2_bag_test
+    SOURCES ros2_bag_test.cpp ros2_test_support.cpp
+    LIBS vtt_dds_probe_test_support vtt::ros2 vtt::ros2_bag vtt::dds_fastdds_types yaml-cpp
+    LABELS integration dds
+    TIMEOUT 600)
+  target_include_directories(ros2_bag_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
+  target_compile_definitions(ros2_bag_test PRIVATE
+    VTT_ROS="$<TARGET_FILE:vtt_ros>" VTT_BAG="$<TARGET_FILE:vtt_bag>"
+    VTT_ROS2_PROBE="$<TARGET_FILE:vtt_ros2_probe>"
+    VTT_NODE_EXE="${VTT_NODE}"
+    VTT_ORACLE_DIR="${CMAKE_BINARY_DIR}/tests/interop/oracle")
+  add_dependencies(ros2_bag_test vtt_ros vtt_bag vtt_ros2_probe)
+  if(VTT_NODE)
+    set_tests_properties(ros2_bag_test PROPERTIES FIXTURES_REQUIRED vtt_npm_oracle)
+  endif()
+endif()
