@@ -46,18 +46,20 @@ bool all(const Probes& probes, const auto& predicate) {
   return true;
 }
 
+// Both roles: succeed on an incompatible-QoS event, then stay for the linger time (or until a
+// signal), so that the peer, which may discover this endpoint later, can report it too.
+int run_until_incompatible(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
+  const bool ok = wait_until(Clock::now() + seconds(o.timeout_s),
+                             [&] { return all(probes, [](auto& p) { return p.satisfied(); }); });
+  if (ok) wait_until(Clock::now() + seconds(o.linger_s), [] { return false; });
+  log.line(ok ? "done" : "timeout");
+  return ok ? 0 : 1;
+}
+
 int run_writer(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
   const auto start = Clock::now();
   const auto timeout = start + seconds(o.timeout_s);
-  if (o.wait_incompatible) {
-    const bool ok =
-        wait_until(timeout, [&] { return all(probes, [](auto& p) { return p.satisfied(); }); });
-    // Stay for the linger time (or until a signal): the reader must still see this writer to
-    // report the incompatibility on its side too.
-    if (ok) wait_until(Clock::now() + seconds(o.linger_s), [] { return false; });
-    log.line(ok ? "done" : "timeout");
-    return ok ? 0 : 1;
-  }
+  if (o.wait_incompatible) return run_until_incompatible(o, probes, log);
   if (o.wait_match_s > 0) {
     const auto until = start + seconds(o.wait_match_s);
     if (!wait_until(until,
@@ -81,6 +83,7 @@ int run_writer(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
 }
 
 int run_reader(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
+  if (o.wait_incompatible) return run_until_incompatible(o, probes, log);
   const auto timeout = Clock::now() + seconds(o.timeout_s);
   const bool ok =
       wait_until(timeout, [&] { return all(probes, [](auto& p) { return p.satisfied(); }); });

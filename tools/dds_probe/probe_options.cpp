@@ -19,7 +19,8 @@ const char* const kProbeUsage =
   --count N                  writer: samples 0..N-1; reader: valid samples expected per type
   --period-ms P              writer: pause between samples (default 10)
   --wait-match-s S           writer: wait up to S s for a reader before writing (0: don't)
-  --linger-s S               writer: stay S s after writing, less once all readers left
+  --linger-s S               writer: stay S s after writing, less once all readers left;
+                             with --wait-incompatible (either role): stay S s after the event
   --corrupt K[,K...]         writer: spoil samples 1, 2, ... with K = nan | inverted
   --large-boxes B            Tube only: B boxes per tube (large-sample test)
   --rejects N                reader: rejected samples expected per type

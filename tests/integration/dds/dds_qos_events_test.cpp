@@ -76,16 +76,22 @@ TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
 TEST_P(QosEvents, IncompatibleReliabilityReportedOnBothSides) {
   const auto& [vendors, domain] = GetParam();
   const int d = domain + 2;
-  auto reader = start_probe(vendors.reader, d,
-                            {"--role", "reader", "--type", "StateEnclosure", "--profile",
-                             "reliable", "--wait-incompatible", "--timeout-s", "30"});
+  auto reader =
+      start_probe(vendors.reader, d,
+                  {"--role", "reader", "--type", "StateEnclosure", "--profile", "reliable",
+                   "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
   auto writer =
       start_probe(vendors.writer, d,
                   {"--role", "writer", "--type", "StateEnclosure", "--profile", "best_effort",
                    "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
-  EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
-  writer->interrupt();  // it stays (--linger-s) so that the reader could see it
-  EXPECT_EQ(writer->wait_exit(seconds(45)), 0) << writer->transcript();
+  // Each side reports when it has discovered the other, which need not happen at the same time:
+  // both stay (--linger-s) until both have reported, then stop on SIGINT.
+  EXPECT_TRUE(reader->wait_for_line("incompatible_qos", seconds(30))) << reader->transcript();
+  EXPECT_TRUE(writer->wait_for_line("incompatible_qos", seconds(30))) << writer->transcript();
+  reader->interrupt();
+  writer->interrupt();
+  EXPECT_EQ(reader->wait_exit(seconds(30)), 0) << reader->transcript();
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
   EXPECT_FALSE(reader->lines_with({"incompatible_qos policy=RELIABILITY"}).empty())
       << reader->transcript();
   EXPECT_FALSE(writer->lines_with({"incompatible_qos policy=RELIABILITY"}).empty())
@@ -97,15 +103,21 @@ TEST_P(QosEvents, IncompatibleReliabilityReportedOnBothSides) {
 TEST_P(QosEvents, IncompatibleDeadlineReported) {
   const auto& [vendors, domain] = GetParam();
   const int d = domain + 3;
-  auto reader = start_probe(vendors.reader, d,
-                            {"--role", "reader", "--type", "Command", "--profile",
-                             "deadline_volatile", "--wait-incompatible", "--timeout-s", "30"});
+  auto reader =
+      start_probe(vendors.reader, d,
+                  {"--role", "reader", "--type", "Command", "--profile", "deadline_volatile",
+                   "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
   auto writer = start_probe(vendors.writer, d,
                             {"--role", "writer", "--type", "Command", "--profile", "reliable",
                              "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
-  EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
-  writer->interrupt();  // it stays (--linger-s) so that the reader could see it
-  EXPECT_EQ(writer->wait_exit(seconds(45)), 0) << writer->transcript();
+  // Each side reports when it has discovered the other, which need not happen at the same time:
+  // both stay (--linger-s) until both have reported, then stop on SIGINT.
+  EXPECT_TRUE(reader->wait_for_line("incompatible_qos", seconds(30))) << reader->transcript();
+  EXPECT_TRUE(writer->wait_for_line("incompatible_qos", seconds(30))) << writer->transcript();
+  reader->interrupt();
+  writer->interrupt();
+  EXPECT_EQ(reader->wait_exit(seconds(30)), 0) << reader->transcript();
+  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
   EXPECT_FALSE(reader->lines_with({"incompatible_qos policy=DEADLINE"}).empty())
       << reader->transcript();
   EXPECT_FALSE(writer->lines_with({"incompatible_qos policy=DEADLINE"}).empty())
