@@ -1,0 +1,141 @@
+#include "tracker/node_settings.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace vtt::tracker_node {
+
+namespace {
+
+/// A path parameter: relative paths are relative to the folder of the file that set them.
+std::string path_parameter(const config::ParameterSet& p, std::string_view name) {
+  const config::Parameter* parameter = p.find(name);
+  const std::string value = p.required<std::string>(name);
+  if (value.empty()) p.fail(*parameter, "expected a file path, got an empty string");
+  const std::filesystem::path path(value);
+  if (path.is_absolute() || parameter->where.file.empty()) return value;
+  return (std::filesystem::path(parameter->where.file).parent_path() / path).lexically_normal();
+}
+
+double positive_or(const config::ParameterSet& p, std::string_view name, double fallback) {
+  return p.has(name) ? p.required_positive(name) : fallback;
+}
+
+void read_tracker(const config::ParameterSet& p, tracking::TrackerSettings& t) {
+  t.control_period_s = positive_or(p, "control_period_s", t.control_period_s);
+  t.horizon_s = positive_or(p, "horizon_s", t.horizon_s);
+  if (p.has("shorter_horizons_s")) {
+    t.shorter_horizons_s = p.required<std::vector<double>>("shorter_horizons_s");
+  }
+  t.stop_horizon_s = positive_or(p, "stop_horizon_s", t.stop_horizon_s);
+  t.feedback.k0 = p.optional<double>("k0", t.feedback.k0);
+  t.feedback.k1 = p.optional<double>("k1", t.feedback.k1);
+  for (const char* gain : {"k0", "k1"}) {
+    const double value = gain[1] == '0' ? t.feedback.k0 : t.feedback.k1;
+    if (p.has(gain) && !(value > 0.0)) {
+      p.fail(*p.find(gain), "must be > 0 (s^2 + k1 s + k0 is Hurwitz iff k0 > 0 and k1 > 0), got " +
+                                std::to_string(value));
+    }
+  }
+  t.reference.lookahead_distance_m =
+      positive_or(p, "lookahead_distance_m", t.reference.lookahead_distance_m);
+  t.reference.max_lookahead_boxes =
+      p.optional<std::size_t>("max_lookahead_boxes", t.reference.max_lookahead_boxes);
+  t.reference.max_reference_speed =
+      positive_or(p, "max_reference_speed", t.reference.max_reference_speed);
+  t.replan_distance_m = positive_or(p, "replan_distance_m", t.replan_distance_m);
+  t.validator.integrator.fixed_step =
+      positive_or(p, "integration_step_s", t.validator.integrator.fixed_step);
+  t.validator.integrator.taylor_order =
+      p.optional<int>("taylor_order", t.validator.integrator.taylor_order);
+  t.validator.integrator.tm_order = p.optional<int>("tm_order", t.validator.integrator.tm_order);
+  if (p.has("containment")) {
+    const std::string c = p.required<std::string>("containment");
+    if (c == "pose") {
+      t.validator.cover.dims = tracking::CoverDims::kPose;
+    } else if (c == "position") {
+      t.validator.cover.dims = tracking::CoverDims::kPosition;
+    } else {
+      p.fail(*p.find("containment"), "expected pose or position, got \"" + c + "\"");
+    }
+  }
+  // The process cannot know whether the plant refused a command (late arrival): always.
+  t.uncertain_prefix = true;
+}
+
+}  // namespace
+
+NodeSettings node_settings_from(const config::ParameterSet& p) {
+  p.expect_only({"scenario_file",
+                 "qos_file",
+                 "frame_id",
+                 "pose_period_s",
+                 "pose_timeout_s",
+                 "min_lead_s",
+                 "status_period_s",
+                 "max_run_time_s",
+                 "control_period_s",
+                 "horizon_s",
+                 "shorter_horizons_s",
+                 "stop_horizon_s",
+                 "k0",
+                 "k1",
+                 "lookahead_distance_m",
+                 "max_lookahead_boxes",
+                 "max_reference_speed",
+                 "replan_distance_m",
+                 "integration_step_s",
+                 "taylor_order",
+                 "tm_order",
+                 "containment"});
+  NodeSettings s;
+  s.scenario_file = path_parameter(p, "scenario_file");
+  s.qos_file = path_parameter(p, "qos_file");
+  s.frame_id = p.optional<std::string>("frame_id", s.frame_id);
+  s.pose_period_s = positive_or(p, "pose_period_s", s.pose_period_s);
+  s.pose_timeout_s = positive_or(p, "pose_timeout_s", s.pose_timeout_s);
+  s.min_lead_s = positive_or(p, "min_lead_s", s.min_lead_s);
+  s.status_period_s = positive_or(p, "status_period_s", s.status_period_s);
+  s.max_run_time_s = p.has("max_run_time_s")
+                         ? p.required_in_range<double>("max_run_time_s", 0.0, 1e9)
+                         : s.max_run_time_s;
+  read_tracker(p, s.tracker);
+  try {
+    tracking::check_tracker_settings(s.tracker);
+  } catch (const std::invalid_argument& e) {
+    // Name the file: the values came from it.
+    const config::Parameter* any = p.find("control_period_s");
+    if (any != nullptr) p.fail(*any, e.what());
+    throw;
+  }
+  return s;
+}
+
+std::string tracker_parameters_help() {
+  return R"(Parameters (ROS 2 parameter file, block /tracker; -p name:=value overrides):
+  scenario_file          path (required): control and disturbance bounds
+  qos_file               path (required): QoS profiles (config/qos/vtt.yaml)
+  frame_id               frame of the markers (map)
+  pose_period_s          the plant's pose period = requested deadline on /vtt/pose (0.02)
+  pose_timeout_s         no pose for this long: stop commanding and say so (0.1)
+  min_lead_s             a command never starts earlier than now + this (0.002)
+  status_period_s        /diagnostics period (0.2)
+  max_run_time_s         exit after this long (0: until SIGINT/SIGTERM)
+  control_period_s       a command starts this long after its pose; offered deadline (0.02)
+  horizon_s              validity of a command; the plant brakes after it (0.1)
+  shorter_horizons_s     fallback level 1 horizons ([0.06, 0.04])
+  stop_horizon_s         horizon of the safe stop command (0.04)
+  k0, k1                 gains of s^2 + k1 s + k0 (Hurwitz: both > 0) (4, 4)
+  lookahead_distance_m   spline endpoint at least this far ahead (0.3)
+  max_lookahead_boxes    at most this many boxes ahead (12)
+  max_reference_speed    cap on the reference speed [m/s] (0.6)
+  replan_distance_m      re-plan the spline beyond this tracking error (0.06)
+  integration_step_s     validated integration step (0.02)
+  taylor_order, tm_order orders of the validated integrator (5, 2)
+  containment            pose (x, y, theta in the tube) or position (x, y only) (pose)
+Relative paths in a parameter file are relative to that file's folder.
+)";
+}
+
+}  // namespace vtt::tracker_node

@@ -1,0 +1,158 @@
+#include "tracker/tracker_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/tracking/scenario_settings.hpp"
+#include "plant/ros_time.hpp"
+#include "tracker/tracker_messages.hpp"
+#include "tracker/tracker_topics.hpp"
+
+namespace vtt::tracker_node {
+
+namespace {
+
+NodeSettings with_scenario(NodeSettings s, const Scenario& scenario) {
+  tracking::apply_scenario(scenario, s.tracker);
+  s.tracker.uncertain_prefix = true;  // the plant may refuse a late command
+  return s;
+}
+
+}  // namespace
+
+TrackerLoop::TrackerLoop(const NodeSettings& settings, const Scenario& scenario,
+                         std::int64_t epoch_ns)
+    : settings_(with_scenario(settings, scenario)), epoch_ns_(epoch_ns) {
+  tracking::check_tracker_settings(settings_.tracker);
+}
+
+std::string TrackerLoop::on_tube(const msg::Tube& m) {
+  if (tracker_ && m.plan_id == plan_id_) return "tube " + std::to_string(m.plan_id) + " again";
+  Tube tube;
+  StateBox goal;
+  try {
+    tube = tube_from_message(m);
+    goal = goal_from_message(m);
+  } catch (const std::invalid_argument& e) {
+    ++counters_.tubes_refused;
+    last_refusal_ = std::string("malformed: ") + e.what();
+    return "refused tube " + std::to_string(m.plan_id) + ": " + last_refusal_;
+  }
+  if (!tracker_) {
+    tracker_.emplace(settings_.tracker, std::move(tube), goal);
+    plan_id_ = m.plan_id;
+    state_ = "tube received, waiting for a pose";
+    return "tube " + std::to_string(m.plan_id) + ": " + std::to_string(m.boxes.size()) + " boxes";
+  }
+  if (!pose_) {
+    ++counters_.tubes_refused;
+    last_refusal_ = "no pose yet to check that the robot is inside it";
+    return "refused tube " + std::to_string(m.plan_id) + ": " + last_refusal_;
+  }
+  const auto refusal = tracker_->replace_tube(std::move(tube), goal, box_from_message(pose_->box));
+  if (refusal) {
+    ++counters_.tubes_refused;
+    last_refusal_ = *refusal;
+    return "refused tube " + std::to_string(m.plan_id) + " (keeping " + std::to_string(plan_id_) +
+           "): " + *refusal;
+  }
+  plan_id_ = m.plan_id;
+  return "switched to tube " + std::to_string(m.plan_id);
+}
+
+void TrackerLoop::on_pose(const msg::StateEnclosure& pose, std::int64_t now_ns) {
+  pose_ = pose;
+  pose_received_ns_ = now_ns;
+}
+
+TickOutput TrackerLoop::tick(std::int64_t now_ns) {
+  TickOutput out;
+  if (!tracker_ || !pose_) return out;
+  if (now_ns - pose_received_ns_ > plant_node::seconds_to_ns(settings_.pose_timeout_s)) {
+    if (!timed_out_) {
+      timed_out_ = true;
+      ++counters_.pose_timeouts;
+      state_ = "no pose for " + std::to_string(settings_.pose_timeout_s) +
+               " s: not commanding (the plant brakes)";
+      out.warnings.push_back(state_);
+    }
+    return out;
+  }
+  if (processed_any_ && pose_->seq == processed_seq_) return out;
+  if (timed_out_) out.log.push_back("poses are back: commanding again");
+  timed_out_ = false;
+  processed_any_ = true;
+  processed_seq_ = pose_->seq;
+  const std::int64_t t_p = plant_node::to_ns(pose_->header.stamp);
+  const std::int64_t period = plant_node::seconds_to_ns(settings_.tracker.control_period_s);
+  const std::int64_t lead = plant_node::seconds_to_ns(settings_.min_lead_s);
+  const std::int64_t t_s = std::max({t_p + period, now_ns + lead, last_start_ns_ + 1});
+  StateBox pose;
+  try {
+    pose = box_from_message(pose_->box);
+  } catch (const std::invalid_argument& e) {
+    out.warnings.push_back(std::string("malformed pose ignored: ") + e.what());
+    return out;
+  }
+  const auto c0 = std::chrono::steady_clock::now();
+  const tracking::CycleReport r = tracker_->cycle(pose, seconds(t_p), seconds(t_s));
+  counters_.last_cycle_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count();
+  state_ = tracking::to_string(r.status);
+  if (!r.reason.empty() && r.status != tracking::CycleStatus::kTracking) {
+    state_ += ": " + r.reason;
+  }
+  if (r.command) {
+    out.command = command_message(*r.command, t_s, now_ns, plan_id_, settings_.frame_id);
+    last_start_ns_ = t_s;
+    ++counters_.commands;
+  }
+  out.markers = tracker_markers(r, pose, *tracker_, now_ns, settings_.frame_id);
+  if (r.status == tracking::CycleStatus::kArrived) out.log.push_back("goal reached: stopped");
+  if (r.status == tracking::CycleStatus::kModelViolation) out.warnings.push_back(state_);
+  return out;
+}
+
+msg::DiagnosticArray TrackerLoop::status(const std::string& node_name,
+                                         std::int64_t stamp_ns) const {
+  namespace k = status_key;
+  msg::DiagnosticStatus s;
+  s.name = node_name;
+  s.hardware_id = "vtt tracker";
+  s.message = state_;
+  auto add = [&s](std::string key, std::string value) {
+    s.values.push_back({std::move(key), std::move(value)});
+  };
+  add(std::string(k::kState), state_);
+  add(std::string(k::kPlanId), std::to_string(plan_id_));
+  add(std::string(k::kArrived), arrived() ? "true" : "false");
+  add(std::string(k::kCommands), std::to_string(counters_.commands));
+  add(std::string(k::kPoseDeadlineMisses), std::to_string(counters_.pose_deadline_misses));
+  add(std::string(k::kPoseTimeouts), std::to_string(counters_.pose_timeouts));
+  add(std::string(k::kTubesRefused), std::to_string(counters_.tubes_refused));
+  add(std::string(k::kLastRefusal), last_refusal_);
+  add(std::string(k::kLastCycleUs), std::to_string(counters_.last_cycle_us));
+  bool troubled = timed_out_;
+  if (tracker_) {
+    const tracking::TrackerCounters& c = tracker_->counters();
+    add(std::string(k::kCycles), std::to_string(c.cycles));
+    for (int l = 0; l < tracking::kFallbackLevels; ++l) {
+      add(std::string(k::kFailuresPrefix) + std::to_string(l),
+          std::to_string(c.validation_failures[static_cast<std::size_t>(l)]));
+    }
+    for (int l = 0; l <= tracking::kFallbackLevels; ++l) {
+      add(std::string(k::kByLevelPrefix) + std::to_string(l),
+          std::to_string(c.commands_by_level[static_cast<std::size_t>(l)]));
+    }
+    troubled = troubled || tracker_->halted();
+  }
+  s.level = troubled ? msg::DiagnosticStatus::kWarn : msg::DiagnosticStatus::kOk;
+  msg::DiagnosticArray a;
+  a.header.stamp = plant_node::time_from_ns(stamp_ns);
+  a.status.push_back(std::move(s));
+  return a;
+}
+
+}  // namespace vtt::tracker_node

@@ -1,0 +1,82 @@
+#pragma once
+/// The tracker process's logic without DDS (tests drive it with explicit times): the newest tube
+/// and pose in, one validated command per new pose out, the status counters.
+///
+/// Timing: a pose stamped t_p gives a command starting at t_s = max(t_p + control_period,
+/// now + min_lead) (the command in force keeps running while this one is computed and sent;
+/// transport latency and computation are inside the budget t_s - t_p). No command is computed
+/// twice from one pose. When no pose arrived for pose_timeout_s the loop stops commanding: the
+/// plant brakes when its command deadline passes or the last command expires, both of which the
+/// last validation covered (say so: state text and log line).
+///
+/// A new tube (another plan_id) is accepted only if the newest pose lies inside one of its boxes;
+/// otherwise it is refused with the reason and the old one is kept.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario.hpp"
+#include "core/tracking/tracker.hpp"
+#include "dds/messages/vtt_msgs.hpp"
+#include "tracker/node_settings.hpp"
+
+namespace vtt::tracker_node {
+
+struct TickOutput {
+  std::optional<msg::Command> command;
+  std::optional<msg::MarkerArray> markers;
+  std::vector<std::string> log;       ///< information
+  std::vector<std::string> warnings;  ///< problems
+};
+
+struct LoopCounters {
+  std::uint64_t commands = 0;
+  std::uint64_t pose_deadline_misses = 0;
+  std::uint64_t pose_timeouts = 0;
+  std::uint64_t tubes_refused = 0;
+  double last_cycle_us = 0.0;
+};
+
+class TrackerLoop {
+ public:
+  /// scenario: control and disturbance bounds (applied to settings.tracker). epoch_ns: the time
+  /// origin of the core tracker's seconds.
+  TrackerLoop(const NodeSettings& settings, const Scenario& scenario, std::int64_t epoch_ns);
+
+  /// A tube sample; returns a log line (accepted, ignored as the same plan, or refused: why).
+  std::string on_tube(const msg::Tube& tube);
+  /// A pose sample received at now_ns.
+  void on_pose(const msg::StateEnclosure& pose, std::int64_t now_ns);
+  void on_pose_deadline_missed() { ++counters_.pose_deadline_misses; }
+
+  /// Runs one cycle if a new pose is there (see the file comment).
+  TickOutput tick(std::int64_t now_ns);
+
+  /// /diagnostics status named `node_name`.
+  msg::DiagnosticArray status(const std::string& node_name, std::int64_t stamp_ns) const;
+
+  bool arrived() const { return tracker_ && tracker_->arrived(); }
+  const std::string& state_text() const { return state_; }
+  const LoopCounters& counters() const { return counters_; }
+  const tracking::Tracker* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
+
+ private:
+  double seconds(std::int64_t ns) const { return static_cast<double>(ns - epoch_ns_) * 1e-9; }
+
+  NodeSettings settings_;
+  std::int64_t epoch_ns_;
+  std::optional<tracking::Tracker> tracker_;
+  std::uint64_t plan_id_ = 0;
+  std::string last_refusal_;
+  std::optional<msg::StateEnclosure> pose_;
+  std::int64_t pose_received_ns_ = 0;
+  std::uint64_t processed_seq_ = 0;
+  bool processed_any_ = false;
+  bool timed_out_ = false;
+  std::int64_t last_start_ns_ = 0;
+  std::string state_ = "waiting for a tube";
+  LoopCounters counters_;
+};
+
+}  // namespace vtt::tracker_node

@@ -1,0 +1,112 @@
+#include "tracker/tracker_node.hpp"
+
+#include <chrono>
+#include <ostream>
+#include <thread>
+#include <utility>
+
+#include "plant/ros_time.hpp"
+#include "tracker/tracker_topics.hpp"
+
+namespace vtt::tracker_node {
+
+namespace {
+
+using dds::TopicNaming;
+
+dds::QosProfile with_deadline(dds::QosProfile qos, double period_s) {
+  qos.deadline = std::chrono::nanoseconds(plant_node::seconds_to_ns(period_s));
+  return qos;
+}
+
+}  // namespace
+
+TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
+                         const config::NodeIdentity& identity, const NodeSettings& settings,
+                         const Scenario& scenario)
+    : settings_(settings),
+      node_name_(identity.fully_qualified_name()),
+      loop_(settings, scenario, plant_node::wall_clock_ns()),
+      qos_(dds::load_qos_profiles(settings.qos_file)),
+      participant_(participant),
+      command_(participant_.create_writer<msg::Command>(
+          identity.dds_topic(kCommandTopic),
+          with_deadline(qos_.at("command"), settings.tracker.control_period_s), {},
+          TopicNaming::kRaw)),
+      markers_(participant_.create_writer<msg::MarkerArray>(
+          identity.dds_topic(kMarkersTopic), qos_.at("markers"), {}, TopicNaming::kRaw)),
+      status_(participant_.create_writer<msg::DiagnosticArray>(
+          identity.dds_topic(kDiagnosticsTopic), qos_.at("status"), {}, TopicNaming::kRaw)) {
+  tube_.emplace(participant_.create_reader<msg::Tube>(
+      identity.dds_topic(kTubeTopic), qos_.at("tube"),
+      [this](const msg::Tube& t, const dds::SampleInfo&) {
+        const std::lock_guard lock(mutex_);
+        pending_.push_back(loop_.on_tube(t));
+      },
+      {}, TopicNaming::kRaw));
+  dds::ReaderEvents events;
+  events.deadline_missed = [this](const dds::CountStatus&) {
+    const std::lock_guard lock(mutex_);
+    loop_.on_pose_deadline_missed();
+  };
+  pose_.emplace(participant_.create_reader<msg::StateEnclosure>(
+      identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_period_s),
+      [this](const msg::StateEnclosure& p, const dds::SampleInfo&) {
+        const std::lock_guard lock(mutex_);
+        loop_.on_pose(p, plant_node::wall_clock_ns());
+      },
+      std::move(events), TopicNaming::kRaw));
+}
+
+TrackerNode::~TrackerNode() {
+  pose_.reset();
+  tube_.reset();
+}
+
+int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
+  const std::int64_t start = plant_node::wall_clock_ns();
+  const std::int64_t status_period = plant_node::seconds_to_ns(settings_.status_period_s);
+  const std::int64_t give_up = settings_.max_run_time_s > 0.0
+                                   ? start + plant_node::seconds_to_ns(settings_.max_run_time_s)
+                                   : -1;
+  std::int64_t next_status = start;
+  out << "tracker ready: " << dds::to_string(participant_.vendor()) << " domain "
+      << participant_.domain_id() << ", control period " << settings_.tracker.control_period_s
+      << " s, horizon " << settings_.tracker.horizon_s << " s" << std::endl;
+  while (!stop.load()) {
+    const std::int64_t now = plant_node::wall_clock_ns();
+    TickOutput tick;
+    std::vector<std::string> log;
+    std::optional<msg::DiagnosticArray> status;
+    {
+      const std::lock_guard lock(mutex_);
+      tick = loop_.tick(now);
+      log = std::exchange(pending_, {});
+      if (now >= next_status) {
+        status = loop_.status(node_name_, now);
+        next_status = now + status_period;
+      }
+    }
+    if (tick.command) command_.write(*tick.command);
+    if (tick.markers) markers_.write(*tick.markers);
+    if (status) status_.write(*status);
+    for (const std::string& l : log) out << l << std::endl;
+    for (const std::string& l : tick.log) out << l << std::endl;
+    for (const std::string& l : tick.warnings) err << "warning: " << l << std::endl;
+    if (give_up > 0 && now >= give_up) {
+      const std::lock_guard lock(mutex_);
+      status_.write(loop_.status(node_name_, now));
+      out << "max_run_time_s reached (" << loop_.state_text() << ")" << std::endl;
+      return loop_.arrived() ? 0 : 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    status_.write(loop_.status(node_name_, plant_node::wall_clock_ns()));
+  }
+  out << "shutdown requested: exiting with status 0" << std::endl;
+  return 0;
+}
+
+}  // namespace vtt::tracker_node

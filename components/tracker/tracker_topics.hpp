@@ -1,0 +1,36 @@
+#pragma once
+/// The tracker process's topics (ROS names; the DDS topic is "rt" + name) and status keys.
+/// Time base of every stamp: ROS time = the system clock (plant/ros_time.hpp).
+///  - /vtt/tube               vtt_msgs/Tube (subscribed, reliable, transient local)
+///  - /vtt/pose               vtt_msgs/StateEnclosure (subscribed, deadline = pose period)
+///  - /vtt/cmd                vtt_msgs/Command (published, deadline = control period): each
+///                            command with the validated enclosure that justified it
+///  - /vtt/tracker/markers    visualization_msgs/MarkerArray: the spline's reference point and the
+///                            validated horizon enclosure of the last command
+///  - /diagnostics            diagnostic_msgs/DiagnosticArray, one status named after the node
+#include <string_view>
+
+namespace vtt::tracker_node {
+
+inline constexpr std::string_view kTubeTopic = "/vtt/tube";
+inline constexpr std::string_view kPoseTopic = "/vtt/pose";
+inline constexpr std::string_view kCommandTopic = "/vtt/cmd";
+inline constexpr std::string_view kMarkersTopic = "/vtt/tracker/markers";
+inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
+
+namespace status_key {
+inline constexpr std::string_view kState = "state";  ///< text
+inline constexpr std::string_view kPlanId = "plan_id";
+inline constexpr std::string_view kCycles = "cycles";
+inline constexpr std::string_view kCommands = "commands_sent";
+inline constexpr std::string_view kFailuresPrefix = "validation_failures.level_";  ///< + 0..3
+inline constexpr std::string_view kByLevelPrefix = "cycles_ending_at.level_";      ///< + 0..4
+inline constexpr std::string_view kPoseDeadlineMisses = "pose_deadline_misses";
+inline constexpr std::string_view kPoseTimeouts = "pose_timeouts";
+inline constexpr std::string_view kTubesRefused = "tubes_refused";
+inline constexpr std::string_view kLastRefusal = "last_tube_refusal";
+inline constexpr std::string_view kArrived = "arrived";  ///< "true" / "false"
+inline constexpr std::string_view kLastCycleUs = "last_cycle_us";
+}  // namespace status_key
+
+}  // namespace vtt::tracker_node
