@@ -10,7 +10,7 @@ if(TARGET vtt_ros AND TARGET vtt_bag AND TARGET vtt_dds_probe_test_support)
   vtt_add_test(ros2_graph_test
     SOURCES ros2_graph_test.cpp ros2_test_support.cpp
     LIBS vtt_dds_probe_test_support vtt::ros2 vtt::dds_fastdds_types yaml-cpp
-    LABELS integration dds
+    LABELS integration dds slow
     TIMEOUT 600)
   target_include_directories(ros2_graph_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
   target_compile_definitions(ros2_graph_test PRIVATE
@@ -21,7 +21,7 @@ if(TARGET vtt_ros AND TARGET vtt_bag AND TARGET vtt_dds_probe_test_support)
   vtt_add_test(ros2_bag_test
     SOURCES ros2_bag_test.cpp ros2_test_support.cpp
     LIBS vtt_dds_probe_test_support vtt::ros2 vtt::ros2_bag vtt::dds_fastdds_types yaml-cpp
-    LABELS integration dds
+    LABELS integration dds slow
     TIMEOUT 600)
   target_include_directories(ros2_bag_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
   target_compile_definitions(ros2_bag_test PRIVATE

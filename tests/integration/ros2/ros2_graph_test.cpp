@@ -94,7 +94,7 @@ class Ros2GraphTest : public ::testing::Test {
 
   static std::vector<std::string> ros(std::vector<std::string> args, int expected_status = 0) {
     auto all = dds_args("cyclonedds", kDomain);
-    all.insert(all.end(), {"--spin-time", "3"});
+    all.insert(all.end(), {"--spin-time", "5"});
     all.insert(all.end(), args.begin(), args.end());
     int status = 0;
     auto lines = run(VTT_ROS, all, status);

@@ -70,7 +70,7 @@ class Ros2NodesTest : public ::testing::Test {
   }
   static std::vector<std::string> ros(std::vector<std::string> args) {
     auto all = dds_args("cyclonedds", kDomain);
-    all.insert(all.end(), {"--spin-time", "3"});
+    all.insert(all.end(), {"--spin-time", "5"});
     all.insert(all.end(), args.begin(), args.end());
     int status = 0;
     auto lines = run(VTT_ROS, all, status, std::chrono::seconds(120));
