@@ -62,8 +62,8 @@ TEST_P(Interop, LargeTubeArrivesIdentical) {
   std::vector<std::string> w = {"--role",     "writer", "--wait-match-s", "30",
                                 "--linger-s", "40",     "--period-ms",    "20"};
   w.insert(w.end(), tube.begin(), tube.end());
-  auto reader = start_probe(vendors.reader, domain + 50, r);
-  auto writer = start_probe(vendors.writer, domain + 50, w);
+  auto reader = start_probe(vendors.reader, domain, r);
+  auto writer = start_probe(vendors.writer, domain, w);
   EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
                                                << writer->transcript();
   writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
@@ -71,12 +71,13 @@ TEST_P(Interop, LargeTubeArrivesIdentical) {
   EXPECT_EQ(sample_indices(*reader, "Tube"), (std::vector<int>{0, 1, 2})) << reader->transcript();
 }
 
-// Distinct domain ids per case (and per test binary) keep parallel ctest runs apart.
+// One domain id per vendor pair (tests of one binary run one after the other, and every probe
+// has exited before the next test starts); see CMakeLists.txt for the ids of each binary.
 INSTANTIATE_TEST_SUITE_P(Vendors, Interop,
-                         ::testing::Values(InteropCase{{"fastdds", "cyclonedds"}, 110},
-                                           InteropCase{{"cyclonedds", "fastdds"}, 111},
-                                           InteropCase{{"fastdds", "fastdds"}, 112},
-                                           InteropCase{{"cyclonedds", "cyclonedds"}, 113}),
+                         ::testing::Values(InteropCase{{"fastdds", "cyclonedds"}, 200},
+                                           InteropCase{{"cyclonedds", "fastdds"}, 201},
+                                           InteropCase{{"fastdds", "fastdds"}, 202},
+                                           InteropCase{{"cyclonedds", "cyclonedds"}, 203}),
                          [](const auto& info) { return pair_name(info.param.vendors); });
 
 }  // namespace

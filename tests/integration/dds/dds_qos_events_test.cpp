@@ -1,6 +1,6 @@
 // QoS behaviour and events across processes and vendors: late joiner, deadline, incompatible
 // QoS, edge validation of malformed samples, a peer that dies. Real participants, loopback only;
-// each case has its own domain id so parallel ctest runs do not meet.
+// each vendor pair has its own domain id (see CMakeLists.txt) so parallel ctest runs do not meet.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,7 +14,7 @@ using std::chrono::seconds;
 
 struct QosCase {
   VendorPair vendors;
-  int domain;  // each test adds its own offset
+  int domain;  // one per vendor pair: the tests of this binary run one after the other
 };
 
 class QosEvents : public ::testing::TestWithParam<QosCase> {};
@@ -41,7 +41,7 @@ TEST_P(QosEvents, LateJoinerGetsLastTube) {
 // deadlines, and the writer its offered deadline missed.
 TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
   const auto& [vendors, domain] = GetParam();
-  const int d = domain + 1;
+  const int d = domain;
   auto reader =
       start_probe(vendors.reader, d,
                   {"--role", "reader", "--type", "StateEnclosure", "--profile", "deadline",
@@ -75,7 +75,7 @@ TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
 // A best-effort writer and a reliable reader never match; both sides say why.
 TEST_P(QosEvents, IncompatibleReliabilityReportedOnBothSides) {
   const auto& [vendors, domain] = GetParam();
-  const int d = domain + 2;
+  const int d = domain;
   auto reader =
       start_probe(vendors.reader, d,
                   {"--role", "reader", "--type", "StateEnclosure", "--profile", "reliable",
@@ -102,7 +102,7 @@ TEST_P(QosEvents, IncompatibleReliabilityReportedOnBothSides) {
 // A reader asking for a deadline the writer does not offer: DEADLINE is the reason.
 TEST_P(QosEvents, IncompatibleDeadlineReported) {
   const auto& [vendors, domain] = GetParam();
-  const int d = domain + 3;
+  const int d = domain;
   auto reader =
       start_probe(vendors.reader, d,
                   {"--role", "reader", "--type", "Command", "--profile", "deadline_volatile",
@@ -128,7 +128,7 @@ TEST_P(QosEvents, IncompatibleDeadlineReported) {
 // reported with the field; samples 0 and 3 are delivered.
 TEST_P(QosEvents, MalformedSamplesRejectedAtTheEdge) {
   const auto& [vendors, domain] = GetParam();
-  const int d = domain + 4;
+  const int d = domain;
   const std::string types = "Tube,StateEnclosure,Command";
   auto reader = start_probe(vendors.reader, d,
                             {"--role", "reader", "--type", types, "--profile", "exchange",
@@ -156,7 +156,7 @@ TEST_P(QosEvents, MalformedSamplesRejectedAtTheEdge) {
 // ends normally.
 TEST_P(QosEvents, DeadPeerIsReportedAndSurvived) {
   const auto& [vendors, domain] = GetParam();
-  const int d = domain + 5;
+  const int d = domain;
   auto reader = start_probe(vendors.reader, d,
                             {"--role", "reader", "--type", "StateEnclosure", "--profile", "lease",
                              "--count", "3", "--wait-liveliness-lost", "--timeout-s", "40"});
@@ -177,10 +177,10 @@ TEST_P(QosEvents, DeadPeerIsReportedAndSurvived) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, QosEvents,
-                         ::testing::Values(QosCase{{"fastdds", "cyclonedds"}, 120},
-                                           QosCase{{"cyclonedds", "fastdds"}, 130},
-                                           QosCase{{"fastdds", "fastdds"}, 140},
-                                           QosCase{{"cyclonedds", "cyclonedds"}, 150}),
+                         ::testing::Values(QosCase{{"fastdds", "cyclonedds"}, 204},
+                                           QosCase{{"cyclonedds", "fastdds"}, 205},
+                                           QosCase{{"fastdds", "fastdds"}, 206},
+                                           QosCase{{"cyclonedds", "cyclonedds"}, 207}),
                          [](const auto& info) { return pair_name(info.param.vendors); });
 
 }  // namespace

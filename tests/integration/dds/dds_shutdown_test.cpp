@@ -61,14 +61,14 @@ std::vector<std::string> shm_args(int domain) {
 
 TEST(FastDdsShutdown, NormalExitLeavesNoSharedMemory) {
   const auto before = fastdds_shm_files();
-  auto args_r = shm_args(170);
+  auto args_r = shm_args(208);
   args_r.insert(args_r.end(), {"--role", "reader", "--type", "Tube", "--profile", "exchange",
                                "--count", "3", "--timeout-s", "30"});
-  auto args_w = shm_args(170);
+  auto args_w = shm_args(208);
   args_w.insert(args_w.end(), {"--role", "writer", "--type", "Tube", "--profile", "exchange",
                                "--count", "3", "--wait-match-s", "20", "--linger-s", "30"});
-  auto reader = start_probe("fastdds", 170, args_r);
-  auto writer = start_probe("fastdds", 170, args_w);
+  auto reader = start_probe("fastdds", 208, args_r);
+  auto writer = start_probe("fastdds", 208, args_w);
   ASSERT_TRUE(writer->wait_for_line(" ready ", seconds(20)));
   EXPECT_NE(fastdds_shm_files(), before)
       << "Fast DDS created no shared memory: the check below would prove nothing";
@@ -83,10 +83,10 @@ TEST(FastDdsShutdown, NormalExitLeavesNoSharedMemory) {
 
 TEST(FastDdsShutdown, KilledProcessLeavesSegmentsThatTheCheckSees) {
   const auto before = fastdds_shm_files();
-  auto args = shm_args(171);
+  auto args = shm_args(209);
   args.insert(args.end(), {"--role", "writer", "--type", "Tube", "--profile", "exchange", "--count",
                            "1", "--wait-match-s", "0", "--linger-s", "30"});
-  auto writer = start_probe("fastdds", 171, args);
+  auto writer = start_probe("fastdds", 209, args);
   ASSERT_TRUE(writer->wait_for_line(" written", seconds(20))) << writer->transcript();
   writer->kill_now();
   writer->wait_exit(seconds(10));

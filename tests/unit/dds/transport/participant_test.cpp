@@ -183,8 +183,8 @@ TEST_P(ParticipantTest, BadOptionsAreClearErrors) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, ParticipantTest,
-                         ::testing::Values(VendorCase{Vendor::kFastDds, 180},
-                                           VendorCase{Vendor::kCycloneDds, 181}),
+                         ::testing::Values(VendorCase{Vendor::kFastDds, 210},
+                                           VendorCase{Vendor::kCycloneDds, 211}),
                          [](const auto& info) {
                            return std::string(to_string(info.param.vendor));
                          });
