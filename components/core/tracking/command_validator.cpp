@@ -41,7 +41,11 @@ IntegratorSettings ValidatorSettings::default_integrator_settings() {
   // The plant may redraw (d, e) at any instant inside their bounds, so the check must hold for
   // every bounded time-varying disturbance, not only for constant ones (a differential
   // inclusion): with constant parameters a switching turn-rate error was seen to escape.
-  s.time_varying_parameters = {DubinsCar::kSpeedDisturbance, DubinsCar::kTurnDisturbance};
+  // The commanded speed and turn rate too: a Segment with interval commands stands for "one of
+  // these commands, switching at unknown instants" (Tracker's uncertain prefix); for a point
+  // command this is the same as constant.
+  s.time_varying_parameters = {DubinsCar::kSpeed, DubinsCar::kTurnRate,
+                               DubinsCar::kSpeedDisturbance, DubinsCar::kTurnDisturbance};
   return s;
 }
 

@@ -39,7 +39,9 @@ struct ValidatorSettings {
   CoverSettings cover;
 
   /// Fixed 20 ms steps, low orders: the enclosures over one control horizon are small, and the
-  /// cost per cycle must stay far below the control period (see BENCHMARKS.md).
+  /// cost per cycle must stay far below the control period (see BENCHMARKS.md). Every parameter
+  /// is declared time-varying: the plant redraws (d, e) at any instant, and an interval command
+  /// means "any of these commands, switching at unknown instants".
   static IntegratorSettings default_integrator_settings();
 };
 

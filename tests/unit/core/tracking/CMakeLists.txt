@@ -3,6 +3,7 @@ vtt_add_test(tracking_unit_test
     hermite_spline_test.cpp
     flat_feedback_test.cpp
     tube_cover_test.cpp
+    command_validator_test.cpp
   LIBS vtt::tracking
   LABELS unit)
 
