@@ -47,6 +47,24 @@ void print_endpoints(std::ostream& out, const std::vector<ros2::RosEndpoint>& li
   }
 }
 
+// Discovery with a target: at least the spin time, then until `found` holds (at most
+// kFindTimeout more, since a loaded machine can take seconds), then one more second for the
+// remaining endpoints of what was found.
+constexpr std::chrono::seconds kFindTimeout{10};
+
+template <class Found>
+ros2::RosGraph discover_target(GraphSession& s, const CommonOptions& o, Found found) {
+  auto graph = s.discover(std::chrono::duration<double>(o.spin_time_s));
+  if (found(graph)) {
+    return graph;
+  }
+  graph = s.discover(kFindTimeout, found);
+  if (found(graph)) {
+    graph = s.discover(std::chrono::seconds(1));
+  }
+  return graph;
+}
+
 }  // namespace
 
 int dds_endpoints(GraphSession& s, const CommonOptions& o, std::ostream& out) {
@@ -79,7 +97,8 @@ int node_list(GraphSession& s, const CommonOptions& o, std::ostream& out) {
 }
 
 int node_info(GraphSession& s, const CommonOptions& o, const std::string& node, std::ostream& out) {
-  const auto graph = s.discover(std::chrono::duration<double>(o.spin_time_s));
+  const auto graph =
+      discover_target(s, o, [&](const ros2::RosGraph& g) { return g.find_node(node) != nullptr; });
   const ros2::RosNode* n = graph.find_node(node);
   if (n == nullptr) {
     out << "Unable to find node '" << node << "'\n";
@@ -114,7 +133,8 @@ int topic_list(GraphSession& s, const CommonOptions& o, bool show_types, std::os
 
 int topic_info(GraphSession& s, const CommonOptions& o, const std::string& topic, bool verbose,
                std::ostream& out) {
-  const auto graph = s.discover(std::chrono::duration<double>(o.spin_time_s));
+  const auto graph = discover_target(
+      s, o, [&](const ros2::RosGraph& g) { return !g.endpoints_on(topic).empty(); });
   const auto endpoints = graph.endpoints_on(topic);
   if (endpoints.empty()) {
     out << "Unknown topic '" << topic << "'\n";

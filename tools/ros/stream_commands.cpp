@@ -35,8 +35,9 @@ struct TopicTarget {
 TopicTarget find_target(GraphSession& s, const CommonOptions& o, const std::string& topic,
                         const std::string& type) {
   TopicTarget t{dds_topic_of(topic), type, {}};
-  // Wait for a publisher (or, with a type given, at most the spin time).
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.spin_time_s);
+  // Wait for a publisher: it decides the type and the QoS to request (a loaded machine can take
+  // seconds to discover it, hence the margin over the spin time).
+  const auto deadline = Clock::now() + std::chrono::duration<double>(o.spin_time_s + 10.0);
   while (true) {
     t.writers.clear();
     for (const auto& e : s.snapshot().endpoints) {

@@ -129,7 +129,7 @@ TEST_F(Ros2NodesTest, TopicsTypesHashesAndEcho) {
     auto has = [&](const std::string& l) {
       return std::find(info.begin(), info.end(), l) != info.end();
     };
-    EXPECT_TRUE(has("Type: " + type)) << topic;
+    EXPECT_TRUE(has("Type: " + type)) << topic << ": " << ::testing::PrintToString(info);
     EXPECT_TRUE(has("Topic type hash: " + ros2::type_hash(type))) << topic;
     EXPECT_TRUE(has("  Reliability: RELIABLE")) << topic;
     EXPECT_TRUE(has("  Durability: " + durability)) << topic;
