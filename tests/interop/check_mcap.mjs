@@ -8,7 +8,7 @@
 import { readFileSync } from "node:fs";
 import { McapIndexedReader, McapStreamReader, TempBuffer } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
-import { MessageReader } from "@foxglove/rosmsg2-serialization";
+import { MessageReader, MessageWriter } from "@foxglove/rosmsg2-serialization";
 
 const [mcapPath, expectedPath] = process.argv.slice(2);
 if (!mcapPath || !expectedPath) {
@@ -73,8 +73,21 @@ function same(actual, want, path) {
   return Object.is(actual, want) ? null : `${path}: ${actual} != ${want}`;
 }
 
+// True when every string in a decoded value is ASCII. @foxglove/cdr's writer sizes strings by
+// UTF-16 code units, not UTF-8 bytes, so it cannot re-encode other strings (vtt's encoder can).
+function asciiOnly(v) {
+  if (typeof v === "string") return /^[\x00-\x7f]*$/.test(v);
+  if (Array.isArray(v)) return v.every(asciiOnly);
+  if (v !== null && typeof v === "object" && !ArrayBuffer.isView(v)) return Object.values(v).every(asciiOnly);
+  return true;
+}
+
+let reencoded = 0;
+let notReencodable = 0;
+
 function decodeAll(schemas, channels, messages, reader) {
   const decoders = new Map();
+  const encoders = new Map();
   const byTopic = new Map();
   for (const m of messages) {
     const channel = channels.get(m.channelId);
@@ -83,9 +96,22 @@ function decodeAll(schemas, channels, messages, reader) {
       check(schema.encoding === "ros2msg", `${reader} ${channel.topic}: schema encoding ${schema.encoding}`);
       check(channel.messageEncoding === "cdr", `${reader} ${channel.topic}: message encoding ${channel.messageEncoding}`);
       const text = new TextDecoder().decode(schema.data);
-      decoders.set(channel.id, new MessageReader(parse(text, { ros2: true })));
+      const definitions = parse(text, { ros2: true });
+      decoders.set(channel.id, new MessageReader(definitions));
+      encoders.set(channel.id, new MessageWriter(definitions));
     }
     const decoded = decoders.get(channel.id).readMessage(m.data);
+    // Byte-for-byte: the independent encoder, given the decoded values, writes vtt's exact bytes.
+    if (reader === "stream") {
+      if (asciiOnly(decoded)) {
+        const bytes = encoders.get(channel.id).writeMessage(decoded);
+        check(Buffer.from(bytes).equals(Buffer.from(m.data)),
+          `bytes ${channel.topic}: re-encoded ${bytes.length} bytes differ from the ${m.data.length} recorded`);
+        reencoded++;
+      } else {
+        notReencodable++;
+      }
+    }
     if (!byTopic.has(channel.topic)) byTopic.set(channel.topic, { type: schema.name, channel, values: [] });
     byTopic.get(channel.topic).values.push(decoded);
   }
@@ -146,5 +172,7 @@ function compare(byTopic, reader) {
   compare(decodeAll(reader.schemasById, reader.channelsById, messages, "indexed"), "indexed");
 }
 
+console.log(`re-encoded byte for byte: ${reencoded} messages (${notReencodable} with non-ASCII strings not re-encodable by @foxglove/cdr)`);
+check(reencoded > 0, "no message could be re-encoded");
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);
