@@ -144,7 +144,10 @@ bool Tracker::validate_prefix(const StateBox& pose, double t_p, double t_s, Stat
 bool Tracker::try_command(const StateBox& e, double t_s, double v, double u, double horizon,
                           std::size_t target, FallbackLevel level, CycleReport& report) {
   const auto win = window(std::min(report.box, target), std::max(report.box, target));
-  validator_.check(e, t_s, Segment{Interval(v), Interval(u), horizon, false}, win, check_);
+  // Validated from time 0 (the system is autonomous): the enclosure's times are then exactly
+  // relative to the command's start, its last step ends exactly at the horizon (the wire format
+  // and the plant require [0, horizon] to be covered).
+  validator_.check(e, 0.0, Segment{Interval(v), Interval(u), horizon, false}, win, check_);
   if (!check_.ok) {
     ++counters_.validation_failures[static_cast<std::size_t>(level)];
     if (report.reason.empty()) {
@@ -163,9 +166,8 @@ bool Tracker::try_command(const StateBox& e, double t_s, double v, double u, dou
   c.horizon_s = horizon;
   c.target_box = target;
   c.level = level;
-  candidate_enclosure_ = check_.steps;  // absolute times, exactly as validated (for the monitor)
-  c.enclosure.reserve(check_.steps.size());
-  for (const TimedStateBox& s : check_.steps) c.enclosure.push_back({s.time - t_s, s.box});
+  c.enclosure = check_.steps;
+  candidate_enclosure_ = check_.steps;  // for the monitor
   report.command = std::move(c);
   report.level = level;
   return true;
@@ -212,9 +214,11 @@ void Tracker::record(CycleReport& report) {
 bool Tracker::contradicts_enclosure(const StateBox& pose, double t_p) const {
   const Sent* c = in_force(t_p, false);
   if (c == nullptr) return false;
+  // Times of the enclosure are relative to the command's start; only a step whose time interval
+  // surely contains t_p (the outward-rounded relative time) gives a valid claim about x(t_p).
+  const Interval rel = Interval(t_p) - Interval(c->start_s);
   for (const TimedStateBox& b : c->enclosure) {
-    // Only a step whose time interval surely contains t_p gives a valid claim about x(t_p).
-    if (b.time.lower() <= t_p && t_p <= b.time.upper()) return is_empty(intersect(pose, b.box));
+    if (rel.subset_of(b.time)) return is_empty(intersect(pose, b.box));
   }
   return false;
 }

@@ -134,7 +134,7 @@ class Tracker {
  private:
   struct Sent {
     double v, u, start_s, horizon_s;
-    std::vector<TimedStateBox> enclosure;  // absolute times
+    std::vector<TimedStateBox> enclosure;  // times relative to start_s
   };
 
   bool validate_prefix(const StateBox& pose, double t_p, double t_s, StateBox& at_start);

@@ -83,6 +83,19 @@ TEST(NegativeValidation, DisturbanceBeyondTheDeclaredBoundsIsDetected) {
   std::printf("beyond bounds: %s\n", summary(r).c_str());
 }
 
+TEST(TrackerCommand, EnclosureCoversExactlyItsWindowRelativeToTheStart) {
+  // The wire contract (vtt_msgs/Command, the plant's gate): step times relative to the start,
+  // consecutive, from exactly 0 to exactly the horizon.
+  tracking::Tracker t({}, make_polyline_tube(corridor()), goal_at_end(corridor(), 0.25));
+  const tracking::CycleReport r = t.cycle(pose_box(1.0, 1.5, 1.5707963), 1234.56, 1234.58);
+  ASSERT_TRUE(r.command.has_value()) << r.reason;
+  const auto& e = r.command->enclosure;
+  ASSERT_FALSE(e.empty());
+  EXPECT_EQ(e.front().time.lower(), 0.0);
+  EXPECT_EQ(e.back().time.upper(), r.command->horizon_s);
+  for (std::size_t k = 1; k < e.size(); ++k) EXPECT_EQ(e[k].time.lower(), e[k - 1].time.upper());
+}
+
 TEST(NegativeValidation, TrackerRefusesATubeTheRobotIsNotIn) {
   const Tube tube = make_polyline_tube(corridor());
   tracking::Tracker t({}, tube, goal_at_end(corridor(), 0.25));
