@@ -11,8 +11,10 @@
     ground_truth_period_s: 0.01    # debug topic for tests and Figure 6
     status_period_s: 0.2
     # Requested deadline on /vtt/cmd: a miss while moving brakes at once. Not shorter than the
-    # deadline the tracker offers (else DDS does not match them).
-    command_deadline_s: 0.05
+    # deadline the tracker offers (its control period, else DDS does not match them); 4 control
+    # periods: three late or lost commands in a row are tolerated (the command in force is
+    # validated up to its horizon, 5 periods), a silent tracker stops the robot before that.
+    command_deadline_s: 0.08
     max_command_horizon_s: 0.5
     max_command_lead_s: 0.5
     disturbance_switch_period_s: 0.005

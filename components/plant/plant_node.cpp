@@ -167,6 +167,7 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
         next_truth = next_tick(next_truth, now, truth_period);
       }
       if (now >= next_pose) {
+        counts_.max_pose_lateness_ns = std::max(counts_.max_pose_lateness_ns, now - next_pose);
         pose_box = controller_.measure();
         pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
         next_pose = next_tick(next_pose, now, pose_period);

@@ -117,7 +117,7 @@ std::string plant_parameters_help() {
   pose_period_s                pose enclosure period (0.02)
   ground_truth_period_s        ground-truth period on the debug topic (0.01)
   status_period_s              /diagnostics period (0.2)
-  command_deadline_s           requested deadline on /vtt/cmd; a miss brakes at once (0.05)
+  command_deadline_s           requested deadline on /vtt/cmd; a miss brakes at once (0.08)
   max_command_horizon_s        longer command horizons are refused (0.5)
   max_command_lead_s           commands starting further ahead are refused (0.5)
   disturbance_switch_period_s  the disturbance is redrawn this often (0.005)

@@ -29,7 +29,7 @@ struct PlantSettings {
   double status_period_s = 0.2;         ///< status rate (and on every event)
   /// Requested deadline on /vtt/cmd [s]: a miss while moving brakes at once. Must not be shorter
   /// than the deadline the tracker's writer offers (DDS would not match them).
-  double command_deadline_s = 0.05;
+  double command_deadline_s = 0.08;
   double max_command_horizon_s = 0.5;  ///< longer horizons are refused
   double max_command_lead_s = 0.5;     ///< commands starting later than this are refused
   double disturbance_switch_period_s = 0.005;

@@ -39,6 +39,10 @@ msg::DiagnosticArray make_plant_status(const PlantController& controller,
   add(s, k::kTime, t.str());
   add(s, k::kPoses, counts.poses);
   add(s, k::kGroundTruth, counts.ground_truth);
+  std::ostringstream late;
+  late.precision(1);
+  late << std::fixed << static_cast<double>(counts.max_pose_lateness_ns) * 1e-6;
+  add(s, k::kMaxPoseLateness, late.str());
   add(s, k::kReceived, c.received);
   add(s, k::kAccepted, c.accepted);
   add(s, k::kRefused, c.refused_total());

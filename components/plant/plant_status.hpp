@@ -12,6 +12,9 @@ namespace vtt::plant_node {
 struct PublishCounts {
   std::uint64_t poses = 0;
   std::uint64_t ground_truth = 0;
+  /// Largest delay of a pose publication after its due time [ns]: how long the process went
+  /// without the CPU (the machine's load, not the method).
+  std::int64_t max_pose_lateness_ns = 0;
 };
 
 /// One DiagnosticStatus named `node_name` (level OK while all is well, WARN after a safe stop or

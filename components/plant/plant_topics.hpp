@@ -29,6 +29,7 @@ inline constexpr std::string_view kGoalReached = "goal_reached";  ///< "true" / 
 inline constexpr std::string_view kTime = "time_s";               ///< seconds since plant start
 inline constexpr std::string_view kPoses = "poses_published";
 inline constexpr std::string_view kGroundTruth = "ground_truth_published";
+inline constexpr std::string_view kMaxPoseLateness = "max_pose_lateness_ms";  ///< decimal
 inline constexpr std::string_view kReceived = "commands_received";
 inline constexpr std::string_view kAccepted = "commands_accepted";
 inline constexpr std::string_view kRefused = "commands_refused";  ///< sum of refused.*

@@ -18,4 +18,10 @@ vtt_add_executable(vtt_demo SOURCES demo_main.cpp LIBS vtt::demo_monitor)
 target_compile_definitions(vtt_demo PRIVATE
   VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VTT_LAUNCH_EXE="$<TARGET_FILE:vtt_launch>")
-add_dependencies(vtt_demo vtt_launch)
+# Building vtt_demo builds everything a demo run starts.
+add_dependencies(vtt_demo vtt_launch vtt_plant_exe)
+foreach(node vtt_planner vtt_tracker)
+  if(TARGET ${node})
+    add_dependencies(vtt_demo ${node})
+  endif()
+endforeach()

@@ -94,6 +94,11 @@ void DemoMonitor::on_tube(const msg::Tube& t) {
   ++record_.tubes_received;
   record_.tube = t;
   live_.emplace(t);
+  live_box_.reset();
+  if (!record_.truth.empty()) {  // where the robot is now, without waiting for the next sample
+    const TruthSample& x = record_.truth.back();
+    live_box_ = live_->locate(x.x, x.y, x.theta).box;
+  }
 }
 
 void DemoMonitor::on_truth(const msg::StateStamped& s) {

@@ -1,5 +1,7 @@
 #include "demo_monitor/node_status.hpp"
 
+#include <cstdlib>
+
 #include "plant/command_gate.hpp"
 #include "plant/plant_topics.hpp"
 
@@ -7,11 +9,12 @@ namespace vtt::demo {
 
 namespace {
 
-// The tracker's status keys (components/tracker). Kept here, not included, so the monitor
-// builds and reports even when the tracker's status changes shape: missing keys read as 0.
+// The tracker's status keys (components/tracker/tracker_topics.hpp), repeated here so the
+// monitor does not link the tracker; missing keys read as 0.
 constexpr std::string_view kTrackerCommandsSent = "commands_sent";
 constexpr std::string_view kTrackerPoseDeadlineMisses = "pose_deadline_misses";
-constexpr std::string_view kTrackerLevelPrefix = "commands_by_level.";
+constexpr std::string_view kTrackerLevelPrefix = "cycles_ending_at.";        // + level_0..4
+constexpr std::string_view kTrackerFailuresPrefix = "validation_failures.";  // + level_0..3
 constexpr std::string_view kPlannerPlanId = "plan_id";
 
 /// "/plant", "/ns/plant": the status name is the node's fully qualified name.
@@ -49,6 +52,8 @@ NodeCounters node_counters(const RunRecord& record) {
     c.command_deadline_misses = status_count(*p, k::kDeadlineMisses);
     c.safe_stops = status_count(*p, k::kSafeStops);
     c.tracker_lost = status_count(*p, k::kTrackerLost);
+    c.max_pose_lateness_ms =
+        std::strtod(status_value(*p, k::kMaxPoseLateness).value_or("0").c_str(), nullptr);
   }
   if (const msg::DiagnosticStatus* t = find_status(record, NodeRole::kTracker)) {
     c.tracker_seen = true;
@@ -58,6 +63,9 @@ NodeCounters node_counters(const RunRecord& record) {
       if (kv.key.starts_with(kTrackerLevelPrefix)) {
         c.fallbacks.emplace_back(kv.key.substr(kTrackerLevelPrefix.size()),
                                  status_count(*t, kv.key));
+      } else if (kv.key.starts_with(kTrackerFailuresPrefix)) {
+        c.validation_failures.emplace_back(kv.key.substr(kTrackerFailuresPrefix.size()),
+                                           status_count(*t, kv.key));
       }
     }
   }

@@ -28,11 +28,16 @@ struct NodeCounters {
   std::uint64_t command_deadline_misses = 0;
   std::uint64_t safe_stops = 0;
   std::uint64_t tracker_lost = 0;
+  double max_pose_lateness_ms = 0;  ///< the plant's worst pose delay (CPU starvation)
   // tracker
   bool tracker_seen = false;
   std::uint64_t commands_sent = 0;
   std::uint64_t pose_deadline_misses = 0;
-  std::vector<std::pair<std::string, std::uint64_t>> fallbacks;  ///< level name, commands
+  /// Control cycles that ended at each fallback level ("level_0" nominal ... "level_3" safe stop,
+  /// "level_4" nothing sent).
+  std::vector<std::pair<std::string, std::uint64_t>> fallbacks;
+  /// Candidates the validated check rejected, per level.
+  std::vector<std::pair<std::string, std::uint64_t>> validation_failures;
   // planner
   bool planner_seen = false;
   std::uint64_t plan_id = 0;
@@ -40,7 +45,7 @@ struct NodeCounters {
 
 NodeCounters node_counters(const RunRecord& record);
 
-/// "12/3/0/0" (commands per fallback level 0..3), or "" when the tracker has not reported.
+/// "1200/3/0/0/0" (cycles per fallback level 0..4), or "" when the tracker has not reported.
 std::string fallback_text(const NodeCounters& c);
 
 }  // namespace vtt::demo

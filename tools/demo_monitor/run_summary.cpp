@@ -81,7 +81,9 @@ RunSummary summarize(const RunRecord& record) {
   s.command_deadline_misses = c.command_deadline_misses;
   s.pose_deadline_misses = c.pose_deadline_misses;
   s.safe_stops = c.safe_stops;
+  s.plant_max_pose_lateness_ms = c.max_pose_lateness_ms;
   s.fallbacks = c.fallbacks;
+  s.validation_failures = c.validation_failures;
   if (record.first_motion_ns != 0) {
     s.duration_s = static_cast<double>(record.last_truth_ns - record.first_motion_ns) * 1e-9;
   }
@@ -106,8 +108,12 @@ std::string to_json(const RunSummary& s) {
   os << ",\n  \"command_deadline_misses\": " << s.command_deadline_misses
      << ",\n  \"pose_deadline_misses\": " << s.pose_deadline_misses
      << ",\n  \"deadline_misses\": " << s.command_deadline_misses + s.pose_deadline_misses
-     << ",\n  \"safe_stops\": " << s.safe_stops << ",\n  \"fallbacks_per_level\": ";
+     << ",\n  \"safe_stops\": " << s.safe_stops
+     << ",\n  \"plant_max_pose_lateness_ms\": " << s.plant_max_pose_lateness_ms
+     << ",\n  \"fallbacks_per_level\": ";
   json_counts(os, s.fallbacks);
+  os << ",\n  \"validation_failures_per_level\": ";
+  json_counts(os, s.validation_failures);
   os << ",\n  \"duration_s\": " << s.duration_s << ",\n  \"wall_time_s\": " << s.wall_time_s
      << ",\n  \"launcher_exit\": " << s.launcher_exit << ",\n  \"vendors\": ";
   json_string(os, s.vendors);
@@ -131,9 +137,13 @@ std::string to_text(const RunSummary& s) {
     if (n > 0) os << " " << reason << "=" << n;
   }
   os << "\n  deadline misses: command " << s.command_deadline_misses << ", pose "
-     << s.pose_deadline_misses << "; safe stops " << s.safe_stops << "\n  fallbacks per level:";
+     << s.pose_deadline_misses << "; safe stops " << s.safe_stops
+     << "; worst pose delay in the plant " << s.plant_max_pose_lateness_ms
+     << " ms\n  fallbacks per level:";
   if (s.fallbacks.empty()) os << " (no tracker status)";
   for (const auto& [level, n] : s.fallbacks) os << " " << level << "=" << n;
+  if (!s.validation_failures.empty()) os << "\n  validation failures per level:";
+  for (const auto& [level, n] : s.validation_failures) os << " " << level << "=" << n;
   os << "\n  launcher exit status " << s.launcher_exit << "; " << s.vendors << "\n";
   return os.str();
 }

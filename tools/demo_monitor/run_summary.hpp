@@ -30,7 +30,9 @@ struct RunSummary {
   std::uint64_t command_deadline_misses = 0;  ///< plant side, while commands were expected
   std::uint64_t pose_deadline_misses = 0;     ///< tracker side
   std::uint64_t safe_stops = 0;
-  std::vector<std::pair<std::string, std::uint64_t>> fallbacks;  ///< commands per level
+  double plant_max_pose_lateness_ms = 0;  ///< worst delay of a pose (the machine's load)
+  std::vector<std::pair<std::string, std::uint64_t>> fallbacks;  ///< tracker cycles per level
+  std::vector<std::pair<std::string, std::uint64_t>> validation_failures;  ///< per level
   double duration_s = 0;   ///< robot time from the first motion to the goal (or the last sample)
   double wall_time_s = 0;  ///< the whole launch, as measured by the caller
   int launcher_exit = -1;  ///< vtt_launch's exit status (-1: not launched by the monitor)
