@@ -1,0 +1,127 @@
+// The tracker process's loop (components/tracker/tracker_loop.hpp) against the in-process plant,
+// with explicit nanosecond times and the wire messages, without DDS: it drives the robot to the
+// goal, stops commanding when poses stop, and refuses tubes it cannot switch to safely.
+#include "tracker/tracker_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/plant/dubins_plant.hpp"
+#include "core/plant/polyline_tube.hpp"
+#include "core/plant/pose_sensor.hpp"
+#include "plant/ros_time.hpp"
+
+namespace vtt::tracker_node {
+namespace {
+
+constexpr std::int64_t kEpoch = 1'700'000'000'000'000'000;  // ns
+constexpr std::int64_t kPeriod = 20'000'000;                // 20 ms
+
+msg::Interval wire(const Interval& i) { return {i.lower(), i.upper()}; }
+
+msg::Tube tube_message(const plant::PolylineTubeSpec& spec, std::uint64_t plan_id) {
+  const Tube t = plant::make_polyline_tube(spec);
+  msg::Tube m;
+  m.plan_id = plan_id;
+  const StateBox g = plant::goal_at_end(spec, 0.25);
+  m.goal = {wire(g(0)), wire(g(1)), wire(g(2))};
+  for (const TubeBox& b : t.boxes) {
+    m.boxes.push_back({wire(b.time),
+                       {wire(b.state(0)), wire(b.state(1)), wire(b.state(2))},
+                       {wire(b.flat(0)), wire(b.flat(1)), wire(b.flat(2)), wire(b.flat(3))}});
+  }
+  return m;
+}
+
+plant::PolylineTubeSpec corridor(double x) {
+  plant::PolylineTubeSpec s;
+  s.waypoints = {{x, 1.0}, {x, 3.0}};
+  return s;
+}
+
+NodeSettings settings() {
+  NodeSettings s;
+  s.scenario_file = "unused";
+  s.qos_file = "unused";
+  return s;
+}
+
+Scenario scenario() {
+  Scenario s;
+  s.controls = {0.05, 1.0, -1.0, 1.0};
+  return s;
+}
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns - kEpoch) * 1e-9; }
+
+TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
+  TrackerLoop loop(settings(), scenario(), kEpoch);
+  EXPECT_NE(loop.on_tube(tube_message(corridor(1.0), 7)).find("7"), std::string::npos);
+  plant::DubinsPlant p(
+      Eigen::Vector3d(1.0, 1.0, 1.5707963),
+      plant::DisturbanceSource({0.02, 0.02}, plant::DisturbanceMode::kBangBang, 3));
+  plant::PoseSensor sensor({0.02, 0.02, 0.01}, 4);
+  std::uint64_t seq = 0;
+  std::int64_t now = kEpoch;
+  int refused = 0;
+  for (int k = 0; k < 3000 && !loop.arrived(); ++k, now += kPeriod) {
+    p.advance_to(seconds(now));
+    const StateBox b = sensor.measure(p.state());
+    msg::StateEnclosure pose;
+    pose.header.stamp = plant_node::time_from_ns(now);
+    pose.seq = ++seq;
+    pose.box = {wire(b(0)), wire(b(1)), wire(b(2))};
+    loop.on_pose(pose, now + 1'000'000);  // received 1 ms later
+    const TickOutput out = loop.tick(now + 2'000'000);
+    EXPECT_TRUE(out.warnings.empty()) << out.warnings.front();
+    if (out.command) {
+      const msg::Command& c = *out.command;
+      EXPECT_EQ(c.plan_id, 7U);
+      ASSERT_FALSE(c.enclosure.empty());
+      EXPECT_EQ(c.enclosure.front().time.lower, 0.0);
+      EXPECT_EQ(plant_node::seconds_to_ns(c.enclosure.back().time.upper),
+                plant_node::to_ns(c.horizon));
+      EXPECT_GT(plant_node::to_ns(c.start), now + 2'000'000);  // it can still arrive in time
+      refused += p.submit({c.v, c.u, seconds(plant_node::to_ns(c.start)),
+                           static_cast<double>(plant_node::to_ns(c.horizon)) * 1e-9})
+                     ? 0
+                     : 1;
+    }
+  }
+  EXPECT_TRUE(loop.arrived()) << loop.state_text();
+  EXPECT_EQ(refused, 0);
+  EXPECT_GT(loop.counters().commands, 100U);
+  // Poses stop: after the timeout the loop stops commanding and says so, once.
+  TickOutput silent = loop.tick(now + 200'000'000);
+  EXPECT_FALSE(silent.command.has_value());
+  ASSERT_EQ(silent.warnings.size(), 1U);
+  EXPECT_NE(silent.warnings.front().find("not commanding"), std::string::npos);
+  EXPECT_TRUE(loop.tick(now + 300'000'000).warnings.empty());
+  EXPECT_EQ(loop.counters().pose_timeouts, 1U);
+  const msg::DiagnosticArray st = loop.status("/tracker", now);
+  ASSERT_EQ(st.status.size(), 1U);
+  EXPECT_EQ(st.status[0].level, msg::DiagnosticStatus::kWarn);
+}
+
+TEST(TrackerLoop, RefusesATubeTheRobotIsNotInAndAMalformedOne) {
+  TrackerLoop loop(settings(), scenario(), kEpoch);
+  loop.on_tube(tube_message(corridor(1.0), 1));
+  msg::StateEnclosure pose;
+  pose.header.stamp = plant_node::time_from_ns(kEpoch);
+  pose.seq = 1;
+  pose.box = {{0.98, 1.02}, {1.48, 1.52}, {1.56, 1.58}};
+  loop.on_pose(pose, kEpoch);
+  const std::string far = loop.on_tube(tube_message(corridor(5.0), 2));
+  EXPECT_NE(far.find("refused"), std::string::npos) << far;
+  EXPECT_NE(far.find("not inside"), std::string::npos) << far;
+  msg::Tube bad = tube_message(corridor(1.0), 3);
+  bad.boxes[4].state.x = {2.0, 1.0};  // empty interval
+  const std::string malformed = loop.on_tube(bad);
+  EXPECT_NE(malformed.find("tube box 4"), std::string::npos) << malformed;
+  EXPECT_EQ(loop.counters().tubes_refused, 2U);
+  const std::string near = loop.on_tube(tube_message(corridor(1.05), 4));
+  EXPECT_NE(near.find("switched"), std::string::npos) << near;
+  EXPECT_TRUE(loop.tick(kEpoch + 1'000'000).command.has_value());
+}
+
+}  // namespace
+}  // namespace vtt::tracker_node
