@@ -44,13 +44,17 @@ vtt_add_library(ros2
     message_format.cpp
   PRIVATE_LIBS OpenSSL::Crypto)
 
-# vtt::ros2_mcap: MCAP files written and checked from the MCAP specification (no DDS, no ROS).
+# vtt::ros2_mcap: MCAP files written and checked from the MCAP specification (no DDS, no ROS);
+# zstd chunks (rosbag2's default compression) through libzstd.
+find_package(zstd CONFIG REQUIRED GLOBAL)
 vtt_add_library(ros2_mcap
   SOURCES
     mcap/crc32.cpp
     mcap/records.cpp
+    mcap/chunk_compression.cpp
     mcap/mcap_writer.cpp
-    mcap/mcap_reader.cpp)
+    mcap/mcap_reader.cpp
+  PRIVATE_LIBS zstd::libzstd_shared)
 
 # vtt::ros2_bag: rosbag2's MCAP layout over vtt::ros2_mcap (schemas, channels, QoS metadata).
 vtt_add_library(ros2_bag

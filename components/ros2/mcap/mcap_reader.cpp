@@ -5,9 +5,11 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
+#include "ros2/mcap/chunk_compression.hpp"
 #include "ros2/mcap/crc32.hpp"
 
 namespace vtt::mcap {
@@ -42,9 +44,8 @@ class Parser {
   const std::vector<std::uint8_t>& bytes_;
   std::string name_;
   McapFile file_;
-  // Chunks seen, by file offset: (records start offset in the file, records bytes).
-  std::map<std::uint64_t, std::span<const std::uint8_t>> chunk_records_;
-  std::span<const std::uint8_t> last_chunk_;
+  std::set<std::uint64_t> chunk_offsets_;  // file offsets of the chunks seen
+  std::vector<std::uint8_t> last_chunk_;   // its records, decompressed (message indexes follow it)
   bool in_summary_ = false;
   std::uint64_t summary_start_seen_ = 0;
 };
@@ -145,24 +146,25 @@ void Parser::chunk(const Record& r) {
   const std::uint32_t crc = in.u32();
   const std::string compression = in.string();
   const std::uint64_t records_size = in.u64();
-  const std::uint64_t records_at = r.offset + 9 + in.offset();
-  const auto records = in.bytes(records_size);
-  if (!compression.empty()) {
-    fail(r.offset, "chunk compression '" + compression + "' is not supported (only none)");
+  const auto stored = in.bytes(records_size);
+  if (!compression_supported(compression)) {
+    fail(r.offset, "chunk compression '" + compression + "' is not supported (only none, zstd)");
   }
-  if (uncompressed_size != records_size) {
-    fail(r.offset, "chunk uncompressed_size " + std::to_string(uncompressed_size) +
-                       " differs from its records' " + std::to_string(records_size));
+  try {
+    last_chunk_ = decompress(compression, stored, uncompressed_size);
+  } catch (const std::runtime_error& e) {
+    fail(r.offset, e.what());
   }
-  if (crc != 0 && crc32(records) != crc) {
+  if (crc != 0 && crc32(last_chunk_) != crc) {
     fail(r.offset, "chunk CRC mismatch");
   }
+  // Offsets in errors inside a compressed chunk are relative to its decompressed records.
+  const std::uint64_t base = compression.empty() ? r.offset + 9 + in.offset() - records_size : 0;
   std::uint64_t at = 0;
-  while (at < records.size()) {
-    data_record(next_record(records, at, records_at));
+  while (at < last_chunk_.size()) {
+    data_record(next_record(last_chunk_, at, base));
   }
-  chunk_records_.emplace(r.offset, records);
-  last_chunk_ = records;
+  chunk_offsets_.insert(r.offset);
   ++file_.chunk_count;
 }
 
@@ -178,7 +180,8 @@ void Parser::message_index(const Record& r) {
         last_chunk_[static_cast<std::size_t>(at)] != static_cast<std::uint8_t>(Opcode::kMessage)) {
       fail(r.offset, "message index entry does not point at a message record");
     }
-    ByteReader m(last_chunk_.subspan(static_cast<std::size_t>(at + 9)), "indexed message");
+    const std::span<const std::uint8_t> chunk(last_chunk_);
+    ByteReader m(chunk.subspan(static_cast<std::size_t>(at + 9)), "indexed message");
     const std::uint16_t channel = m.u16();
     m.u32();
     if (channel != channel_id || m.u64() != log_time) {
@@ -213,7 +216,7 @@ void Parser::summary_record(const Record& r) {
       in.u64();
       in.u64();
       const std::uint64_t chunk_offset = in.u64();
-      if (!chunk_records_.contains(chunk_offset)) {
+      if (!chunk_offsets_.contains(chunk_offset)) {
         fail(r.offset,
              "chunk index points at " + std::to_string(chunk_offset) + ", no chunk there");
       }

@@ -4,7 +4,7 @@
 /// first and the Footer last, chunk CRCs and sizes, the Data End CRC of the data section, the
 /// Footer's summary CRC, that Message Index records point at the messages they name, and that
 /// summary copies of schemas and channels equal the data-section records.
-/// Chunk compression other than none ("") is refused with a clear error.
+/// Chunks may be uncompressed or zstd (rosbag2's default); lz4 is refused with a clear error.
 #include <cstdint>
 #include <map>
 #include <optional>

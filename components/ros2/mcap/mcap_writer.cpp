@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "ros2/mcap/chunk_compression.hpp"
+
 namespace vtt::mcap {
 namespace {
 
@@ -14,18 +16,14 @@ std::span<const std::uint8_t> as_bytes(std::string_view s) {
   return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
 }
 
-void u16_u64_map(ByteWriter& out, const std::map<std::uint16_t, std::uint64_t>& map) {
-  out.u32(static_cast<std::uint32_t>(map.size() * 10));
-  for (const auto& [key, value] : map) {
-    out.u16(key);
-    out.u64(value);
-  }
-}
-
 }  // namespace
 
 McapWriter::McapWriter(const std::string& path, WriterOptions options)
     : file_(path, std::ios::binary | std::ios::trunc), path_(path), options_(std::move(options)) {
+  if (!compression_supported(options_.compression)) {
+    throw std::invalid_argument("MCAP chunk compression '" + options_.compression +
+                                "' is not supported (only none and zstd)");
+  }
   if (!file_) {
     throw std::runtime_error("cannot create MCAP file " + path + ": " + std::strerror(errno));
   }
@@ -171,14 +169,16 @@ void McapWriter::flush_chunk() {
   index.end_time = chunk_has_messages_ ? chunk_end_ : 0;
   index.offset = offset_;
   index.records_size = chunk_.size();
+  const std::vector<std::uint8_t> records = compress(options_.compression, chunk_.bytes());
+  index.compressed_size = records.size();
   ByteWriter b;
   b.u64(index.start_time);
   b.u64(index.end_time);
   b.u64(chunk_.size());
-  b.u32(crc32(chunk_.bytes()));
-  b.string("");  // uncompressed
-  b.u64(chunk_.size());
-  b.raw(chunk_.bytes());
+  b.u32(crc32(chunk_.bytes()));  // of the uncompressed records
+  b.string(options_.compression);
+  b.u64(records.size());
+  b.raw(records);
   index.length = 1 + 8 + b.size();
   emit(Opcode::kChunk, b);
   const std::uint64_t indexes_start = offset_;
@@ -259,8 +259,8 @@ void McapWriter::write_summary() {
         b.u64(at);
       }
       b.u64(ci.message_index_length);
-      b.string("");
-      b.u64(ci.records_size);  // compressed size = uncompressed size: no compression
+      b.string(options_.compression);
+      b.u64(ci.compressed_size);
       b.u64(ci.records_size);
       emit_to(summary, Opcode::kChunkIndex, b);
     }

@@ -1,8 +1,8 @@
 #pragma once
 /// An MCAP writer (MCAP format specification, major version 0), written from the spec: messages
-/// in uncompressed chunks with per-channel Message Index records, a summary section (schemas,
-/// channels, chunk indexes, statistics, metadata indexes) grouped by opcode with Summary Offset
-/// records, the data-section CRC in Data End and the summary CRC in the Footer.
+/// in chunks (uncompressed, or zstd) with per-channel Message Index records, a summary section
+/// (schemas, channels, chunk indexes, statistics, metadata indexes) grouped by opcode with Summary
+/// Offset records, the data-section CRC in Data End and the summary CRC in the Footer.
 ///
 /// Example (what rosbag2 writes for one topic):
 ///   vtt::mcap::McapWriter w("run.mcap", {.profile = "ros2"});
@@ -28,6 +28,8 @@ struct WriterOptions {
   std::string library = "vtt_bag 0.1";
   /// A chunk is closed once its records reach this many bytes (rosbag2's default is 768 KiB).
   std::size_t chunk_size = std::size_t{768} * 1024;
+  /// Chunk compression: "" (none, what vtt_bag writes) or "zstd" (rosbag2's default).
+  std::string compression;
 };
 
 class McapWriter {
@@ -63,7 +65,8 @@ class McapWriter {
     std::uint64_t start_time = 0, end_time = 0, offset = 0, length = 0;
     std::map<std::uint16_t, std::uint64_t> message_index_offsets;
     std::uint64_t message_index_length = 0;
-    std::uint64_t records_size = 0;
+    std::uint64_t records_size = 0;  ///< uncompressed
+    std::uint64_t compressed_size = 0;
   };
   struct MetadataIndex {
     std::uint64_t offset = 0, length = 0;

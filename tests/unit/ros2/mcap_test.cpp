@@ -40,8 +40,11 @@ class McapTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove(path_); }
 
   // Two schemas, three channels, `n` messages spread over them; small chunks when asked.
-  void write_sample(int n, std::size_t chunk_size) {
-    McapWriter w(path_, {.profile = "ros2", .library = "test", .chunk_size = chunk_size});
+  void write_sample(int n, std::size_t chunk_size, const std::string& compression = "") {
+    McapWriter w(path_, {.profile = "ros2",
+                         .library = "test",
+                         .chunk_size = chunk_size,
+                         .compression = compression});
     const auto s1 = w.add_schema("a_msgs/msg/A", "ros2msg", "int32 x\n");
     const auto s2 = w.add_schema("b_msgs/msg/B", "ros2msg", "string s\n");
     w.add_channel(s1, "/a", "cdr", {{"offered_qos_profiles", "- depth: 1\n"}});
@@ -163,6 +166,31 @@ TEST_F(McapTest, CorruptionIsDetected) {
   auto truncated = good;
   truncated.resize(good.size() - 3);
   EXPECT_THROW(parse_mcap(truncated, "truncated"), std::runtime_error);
+}
+
+// rosbag2 writes zstd chunks by default: they round-trip and corruption inside them is found.
+TEST_F(McapTest, ZstdChunksRoundTrip) {
+  write_sample(300, 4096, "zstd");
+  const McapFile f = read_mcap(path_);
+  ASSERT_EQ(f.messages.size(), 300U);
+  EXPECT_EQ(f.messages[299].data.at(4), static_cast<std::uint8_t>(299));
+  EXPECT_GT(f.chunk_count, 1U);
+  EXPECT_EQ(f.message_index_count, f.chunk_count * 3);
+  const auto good = read_all(path_);
+  int detected = 0;
+  int tried = 0;
+  for (std::size_t at = 0; at < good.size(); at += 29) {
+    auto bad = good;
+    bad[at] ^= 0x21;
+    ++tried;
+    try {
+      parse_mcap(bad, "flipped");
+    } catch (const std::runtime_error&) {
+      ++detected;
+    }
+  }
+  EXPECT_EQ(detected, tried);
+  EXPECT_THROW(McapWriter(path_, {.compression = "lz4"}), std::invalid_argument);
 }
 
 TEST_F(McapTest, EmptyFileIsValid) {
