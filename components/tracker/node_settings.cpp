@@ -11,7 +11,7 @@ namespace {
 /// A path parameter: relative paths are relative to the folder of the file that set them.
 std::string path_parameter(const config::ParameterSet& p, std::string_view name) {
   const config::Parameter* parameter = p.find(name);
-  const std::string value = p.required<std::string>(name);
+  std::string value = p.required<std::string>(name);
   if (value.empty()) p.fail(*parameter, "expected a file path, got an empty string");
   const std::filesystem::path path(value);
   if (path.is_absolute() || parameter->where.file.empty()) return value;

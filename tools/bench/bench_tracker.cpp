@@ -29,7 +29,7 @@ of the command and of every fallback tried; wall clock and thread CPU time (the 
 CPU time is immune to preemption). Prints the median, p99 and max over all cycles of all runs, and
 the same for two baselines in the same run: the naive integration setting (a plain interval
 Taylor series: the same steps and orders without Taylor models) and the integrator's default
-settings (adaptive steps, Taylor order 12, Taylor-model order 4), with the ratios.
+settings (adaptive steps, Taylor order 12, Taylor-model order 3), with the ratios.
 
 options:
   --json           one JSON object: {"cycles", "median_us", "p99_us", "max_us",
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tube: %zu boxes; %d runs...\n", plan.tube.boxes.size(), o.runs);
   const Timing ours = run(sc, plan.tube, ts, o.runs);
   // Baselines, same runs: the naive integration setting (plain interval Taylor series, no Taylor
-  // models: max_tm_variables = 0) and the integrator's defaults (adaptive, order 12, TM order 4).
+  // models: max_tm_variables = 0) and the integrator's defaults (adaptive, order 12, TM order 3).
   Timing base, defaults;
   if (o.baseline) {
     vtt::tracking::TrackerSettings tb = ts;

@@ -13,7 +13,7 @@ namespace {
 // (horizon / period + 2 with the defaults: 0.1 s / 0.02 s + 2 = 7).
 constexpr std::size_t kSentHistory = 8;
 
-const Tube& checked_tube(const Tube& tube) {
+Tube checked_tube(Tube tube) {
   if (tube.boxes.empty()) throw std::invalid_argument("tracker: the tube has no boxes");
   return tube;
 }
@@ -61,7 +61,7 @@ const char* to_string(CycleStatus s) noexcept {
 
 Tracker::Tracker(const TrackerSettings& settings, Tube tube, const StateBox& goal)
     : settings_(checked_settings(settings)),
-      tube_(std::move(checked_tube(tube))),
+      tube_(checked_tube(std::move(tube))),
       goal_(checked_goal(goal)),
       feedback_(settings_.feedback),
       planner_(settings_.reference, settings_.feedback),
@@ -292,7 +292,7 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
     }
     SplinePlan alt = planner_.plan(tube_, *box, x, start_s, true);
     if (try_moving(alt, x, e, start_s, true, FallbackLevel::kOtherEndpoint, report)) {
-      spline_ = std::move(alt);
+      spline_ = alt;
       record(report);
       return report;
     }
