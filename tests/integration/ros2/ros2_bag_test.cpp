@@ -23,8 +23,8 @@
 namespace vtt::test {
 namespace {
 
-constexpr int kDomain = 193;
-constexpr int kPlayDomain = 194;
+constexpr int kDomain = 223;  // above the 100..199 other integration tests use
+constexpr int kPlayDomain = 224;
 
 struct Samples {
   std::string type;

@@ -17,7 +17,7 @@
 namespace vtt::test {
 namespace {
 
-constexpr int kDomain = 191;
+constexpr int kDomain = 221;  // above the 100..199 other integration tests use
 
 struct TopicSpec {
   std::string topic;

@@ -18,7 +18,7 @@
 namespace vtt::test {
 namespace {
 
-constexpr int kDomain = 195;
+constexpr int kDomain = 225;  // above the 100..199 other integration tests use
 const std::string kSource = VTT_SOURCE_DIR;
 
 // What each process publishes (P) and subscribes to (S), ROS name -> type.
