@@ -58,7 +58,6 @@ int run_until_incompatible(const ProbeOptions& o, Probes& probes, ProbeLog& log)
 
 int run_writer(const ProbeOptions& o, Probes& probes, ProbeLog& log) {
   const auto start = Clock::now();
-  const auto timeout = start + seconds(o.timeout_s);
   if (o.wait_incompatible) return run_until_incompatible(o, probes, log);
   if (o.wait_match_s > 0) {
     const auto until = start + seconds(o.wait_match_s);

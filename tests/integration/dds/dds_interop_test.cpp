@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Vendors, Interop,
                                            InteropCase{{"cyclonedds", "fastdds"}, 201},
                                            InteropCase{{"fastdds", "fastdds"}, 202},
                                            InteropCase{{"cyclonedds", "cyclonedds"}, 203}),
-                         [](const auto& info) { return pair_name(info.param.vendors); });
+                         [](const auto& test) { return pair_name(test.param.vendors); });
 
 }  // namespace
 }  // namespace vtt::test

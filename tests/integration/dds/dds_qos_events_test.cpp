@@ -181,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(Vendors, QosEvents,
                                            QosCase{{"cyclonedds", "fastdds"}, 205},
                                            QosCase{{"fastdds", "fastdds"}, 206},
                                            QosCase{{"cyclonedds", "cyclonedds"}, 207}),
-                         [](const auto& info) { return pair_name(info.param.vendors); });
+                         [](const auto& test) { return pair_name(test.param.vendors); });
 
 }  // namespace
 }  // namespace vtt::test

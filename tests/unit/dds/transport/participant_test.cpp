@@ -185,8 +185,8 @@ TEST_P(ParticipantTest, BadOptionsAreClearErrors) {
 INSTANTIATE_TEST_SUITE_P(Vendors, ParticipantTest,
                          ::testing::Values(VendorCase{Vendor::kFastDds, 210},
                                            VendorCase{Vendor::kCycloneDds, 211}),
-                         [](const auto& info) {
-                           return std::string(to_string(info.param.vendor));
+                         [](const auto& test) {
+                           return std::string(to_string(test.param.vendor));
                          });
 
 }  // namespace
