@@ -227,6 +227,54 @@ void Tracker::command_not_sent() {
   if (!sent_.empty()) sent_.pop_back();
 }
 
+void Tracker::halt_on_model_violation(const StateBox& pose, double t_p, double t_s,
+                                      CycleReport& report) {
+  ++counters_.model_violations;
+  halted_ = true;
+  report.reason = "pose disjoint from the validated enclosure: the plant is outside the model";
+  StateBox e;
+  // Best effort: a stop validated from the measured pose under the declared model.
+  if (validate_prefix(pose, t_p, t_s, e)) {
+    try_command(e, t_s, 0.0, 0.0, settings_.stop_horizon_s, locator_.current(),
+                FallbackLevel::kSafeStop, report);
+  }
+  report.status = CycleStatus::kModelViolation;
+  record(report);
+}
+
+void Tracker::track_or_stop(const StateBox& e, double start_s, CycleReport& report) {
+  const auto box = locator_.locate(tube_, e);
+  if (!box) {
+    ++counters_.lost;
+    report.reason = "enclosure at the command start is in no tube box of the search window";
+  } else {
+    report.box = *box;
+    const Sent* now = in_force(start_s, true);
+    const FlatState x{{e(0).mid(), e(1).mid()}, e(2).mid(), now != nullptr ? now->v : 0.0};
+    if (needs_replan(x, start_s, *box)) {
+      spline_ = planner_.plan(tube_, *box, x, start_s);
+      ++counters_.replans;
+      if (!spline_->enclosure_checked) ++counters_.spline_check_failures;
+    }
+    report.status = CycleStatus::kTracking;
+    if (try_moving(*spline_, x, e, start_s, true, FallbackLevel::kNominal, report)) {
+      return;
+    }
+    SplinePlan alt = planner_.plan(tube_, *box, x, start_s, true);
+    if (try_moving(alt, x, e, start_s, true, FallbackLevel::kOtherEndpoint, report)) {
+      spline_ = alt;
+      return;
+    }
+  }
+  if (try_command(e, start_s, 0.0, 0.0, settings_.stop_horizon_s, report.box,
+                  FallbackLevel::kSafeStop, report)) {
+    report.status = CycleStatus::kStopped;
+    spline_.reset();  // restart from rest with a fresh spline
+  } else {
+    report.status = box ? CycleStatus::kHolding : CycleStatus::kLost;
+  }
+}
+
 CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double start_s) {
   if (!std::isfinite(pose_time_s) || !std::isfinite(start_s) || start_s < pose_time_s) {
     std::ostringstream os;
@@ -241,17 +289,7 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
     return report;
   }
   if (!settings_.uncertain_prefix && contradicts_enclosure(pose, pose_time_s)) {
-    ++counters_.model_violations;
-    halted_ = true;
-    report.reason = "pose disjoint from the validated enclosure: the plant is outside the model";
-    StateBox e;
-    // Best effort: a stop validated from the measured pose under the declared model.
-    if (validate_prefix(pose, pose_time_s, start_s, e)) {
-      try_command(e, start_s, 0.0, 0.0, settings_.stop_horizon_s, locator_.current(),
-                  FallbackLevel::kSafeStop, report);
-    }
-    report.status = CycleStatus::kModelViolation;
-    record(report);
+    halt_on_model_violation(pose, pose_time_s, start_s, report);
     return report;
   }
   StateBox e;
@@ -272,38 +310,7 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
     record(report);
     return report;
   }
-  const auto box = locator_.locate(tube_, e);
-  if (!box) {
-    ++counters_.lost;
-    report.reason = "enclosure at the command start is in no tube box of the search window";
-  } else {
-    report.box = *box;
-    const Sent* now = in_force(start_s, true);
-    const FlatState x{{e(0).mid(), e(1).mid()}, e(2).mid(), now != nullptr ? now->v : 0.0};
-    if (needs_replan(x, start_s, *box)) {
-      spline_ = planner_.plan(tube_, *box, x, start_s);
-      ++counters_.replans;
-      if (!spline_->enclosure_checked) ++counters_.spline_check_failures;
-    }
-    report.status = CycleStatus::kTracking;
-    if (try_moving(*spline_, x, e, start_s, true, FallbackLevel::kNominal, report)) {
-      record(report);
-      return report;
-    }
-    SplinePlan alt = planner_.plan(tube_, *box, x, start_s, true);
-    if (try_moving(alt, x, e, start_s, true, FallbackLevel::kOtherEndpoint, report)) {
-      spline_ = alt;
-      record(report);
-      return report;
-    }
-  }
-  if (try_command(e, start_s, 0.0, 0.0, settings_.stop_horizon_s, report.box,
-                  FallbackLevel::kSafeStop, report)) {
-    report.status = CycleStatus::kStopped;
-    spline_.reset();  // restart from rest with a fresh spline
-  } else {
-    report.status = box ? CycleStatus::kHolding : CycleStatus::kLost;
-  }
+  track_or_stop(e, start_s, report);
   record(report);
   return report;
 }

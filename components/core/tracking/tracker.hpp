@@ -148,6 +148,9 @@ class Tracker {
   bool needs_replan(const FlatState& x, double t_s, std::size_t box) const;
   void record(CycleReport& report);
   bool contradicts_enclosure(const StateBox& pose, double t_p) const;
+  void halt_on_model_violation(const StateBox& pose, double t_p, double t_s, CycleReport& report);
+  /// Lookup, spline, control and the fallback chain from the enclosure e at start_s.
+  void track_or_stop(const StateBox& e, double start_s, CycleReport& report);
 
   TrackerSettings settings_;
   Tube tube_;
