@@ -139,9 +139,11 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
   const std::int64_t pose_period = seconds_to_ns(settings_.pose_period_s);
   const std::int64_t status_period = seconds_to_ns(settings_.status_period_s);
   const std::int64_t give_up = epoch_ns_ + seconds_to_ns(settings_.max_run_time_s);
-  std::int64_t next_truth = epoch_ns_;
-  std::int64_t next_pose = epoch_ns_;
-  std::int64_t next_status = epoch_ns_;
+  // From now, not from the epoch: creating the endpoints took time that is no pose delay.
+  const std::int64_t first = wall_clock_ns();
+  std::int64_t next_truth = first;
+  std::int64_t next_pose = first;
+  std::int64_t next_status = first;
   std::int64_t linger_until = -1;
   {
     const std::lock_guard lock(mutex_);
@@ -190,7 +192,8 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
     }
     if (goal && now >= linger_until) {
       publish_status(now);
-      out << "goal reached: exiting with status 0" << std::endl;
+      out << "goal reached: exiting with status 0 (worst pose delay "
+          << static_cast<double>(counts_.max_pose_lateness_ns) * 1e-6 << " ms)" << std::endl;
       return kExitGoalReached;
     }
     if (!goal && now >= give_up) {
@@ -204,7 +207,8 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
     std::this_thread::sleep_for(std::chrono::nanoseconds(nap));
   }
   publish_status(wall_clock_ns());
-  out << "shutdown requested: exiting with status 0" << std::endl;
+  out << "shutdown requested: exiting with status 0 (worst pose delay "
+      << static_cast<double>(counts_.max_pose_lateness_ns) * 1e-6 << " ms)" << std::endl;
   return 0;
 }
 

@@ -170,7 +170,8 @@ int run(int argc, char** argv) {
   fs::create_directories(out);
   std::ofstream(out / "summary.json") << vtt::demo::to_json(summary);
   std::cout << "\n[demo] " << vtt::demo::to_text(summary);
-  if (record.tube) {
+  const bool figure = record.tube.has_value();
+  if (figure) {
     const std::string caption = "Figure 6: " + std::to_string(record.truth.size()) +
                                 " ground-truth samples, " + summary.vendors;
     vtt::demo::write_figure6(record, (out / "fig6.svg").string(), caption);
@@ -178,8 +179,8 @@ int run(int argc, char** argv) {
   } else {
     std::cerr << "[demo] no tube was received: no figure" << std::endl;
   }
-  std::cout << "[demo] results in " << out.string() << " (summary.json, fig6.svg, fig6.png)"
-            << std::endl;
+  std::cout << "[demo] results in " << out.string()
+            << (figure ? " (summary.json, fig6.svg, fig6.png)" : " (summary.json)") << std::endl;
   return summary.success() ? 0 : 1;
 }
 

@@ -13,21 +13,21 @@ namespace {
 
 void check_truth(const RunRecord& record, RunSummary& s) {
   s.truth_samples = record.truth.size();
+  for (std::size_t i = 1; i < record.truth.size(); ++i) {
+    const double gap =
+        static_cast<double>(record.truth[i].stamp_ns - record.truth[i - 1].stamp_ns) * 1e-9;
+    s.max_truth_gap_s = std::max(s.max_truth_gap_s, gap);
+  }
   if (!record.tube || record.truth.empty()) return;
   TubeContainment tube(*record.tube);
   const std::int64_t t0 = record.truth.front().stamp_ns;
   double min_margin = 1e300;
-  for (std::size_t i = 0; i < record.truth.size(); ++i) {
-    const TruthSample& x = record.truth[i];
+  for (const TruthSample& x : record.truth) {
     const Containment c = tube.locate(x.x, x.y, x.theta);
     if (!c.box) {
       if (s.truth_outside++ == 0) s.first_outside_s = static_cast<double>(x.stamp_ns - t0) * 1e-9;
     } else {
       min_margin = std::min(min_margin, c.margin_m);
-    }
-    if (i > 0) {
-      const double gap = static_cast<double>(x.stamp_ns - record.truth[i - 1].stamp_ns) * 1e-9;
-      s.max_truth_gap_s = std::max(s.max_truth_gap_s, gap);
     }
   }
   s.min_margin_m = s.truth_outside == s.truth_samples ? -1.0 : min_margin;
