@@ -3,6 +3,7 @@
 // closed-loop runs on the reference scenario's tube, with a baseline in the same run.
 // See BENCHMARKS.md.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -98,7 +99,7 @@ struct Timing {
 };
 
 double quantile(std::vector<double>& v, double q) {
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  const auto k = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
