@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 #include <thread>
 #include <utility>
 
@@ -131,19 +132,76 @@ void PlantNode::publish_status(std::int64_t now_ns) {
     const std::lock_guard lock(mutex_);
     status = make_plant_status(controller_, node_name_, counts_, now_ns, epoch_ns_);
   }
-  status_.write(status);
+  timed_write(status_, status);
+}
+
+template <class T>
+void PlantNode::timed_write(dds::Writer<T>& writer, const T& sample) {
+  const std::int64_t begin = wall_clock_ns();
+  writer.write(sample);
+  const std::int64_t took = wall_clock_ns() - begin;
+  const std::lock_guard lock(mutex_);
+  if (took > counts_.max_write_ns) {
+    counts_.max_write_ns = took;
+    counts_.max_write_topic = writer.dds_topic();
+  }
+}
+
+bool PlantNode::tick(std::int64_t now, Schedule& due) {
+  std::optional<msg::StateStamped> truth;
+  std::optional<msg::StateEnclosure> pose;
+  StateBox pose_box;
+  bool goal = false;
+  {
+    const std::lock_guard lock(mutex_);
+    controller_.advance(now);
+    const std::int64_t t = controller_.time_ns();
+    if (now >= due.truth) {
+      const Eigen::Vector3d& x = controller_.true_state();
+      truth = msg::StateStamped{{time_from_ns(t), settings_.frame_id}, x[0], x[1], x[2]};
+      ++counts_.ground_truth;
+      due.truth = next_tick(due.truth, now, due.truth_period);
+    }
+    if (now >= due.pose) {
+      counts_.max_pose_lateness_ns = std::max(counts_.max_pose_lateness_ns, now - due.pose);
+      pose_box = controller_.measure();
+      pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
+      due.pose = next_tick(due.pose, now, due.pose_period);
+    }
+    goal = controller_.goal_reached();
+  }
+  if (truth) timed_write(truth_, *truth);
+  if (pose) {
+    timed_write(pose_, *pose);
+    timed_write(midpoint_, midpoint_message(pose_box, pose->header));
+  }
+  if (now >= due.status) {
+    publish_status(now);
+    due.status = next_tick(due.status, now, due.status_period);
+  }
+  return goal;
+}
+
+std::string PlantNode::timing_text() {
+  const std::lock_guard lock(mutex_);
+  std::ostringstream os;
+  os.precision(3);
+  os << "worst pose delay " << static_cast<double>(counts_.max_pose_lateness_ns) * 1e-6
+     << " ms, slowest write " << static_cast<double>(counts_.max_write_ns) * 1e-6 << " ms ("
+     << counts_.max_write_topic << ")";
+  return os.str();
 }
 
 int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
-  const std::int64_t truth_period = seconds_to_ns(settings_.ground_truth_period_s);
-  const std::int64_t pose_period = seconds_to_ns(settings_.pose_period_s);
-  const std::int64_t status_period = seconds_to_ns(settings_.status_period_s);
-  const std::int64_t give_up = epoch_ns_ + seconds_to_ns(settings_.max_run_time_s);
   // From now, not from the epoch: creating the endpoints took time that is no pose delay.
   const std::int64_t first = wall_clock_ns();
-  std::int64_t next_truth = first;
-  std::int64_t next_pose = first;
-  std::int64_t next_status = first;
+  Schedule due{first,
+               first,
+               first,
+               seconds_to_ns(settings_.ground_truth_period_s),
+               seconds_to_ns(settings_.pose_period_s),
+               seconds_to_ns(settings_.status_period_s)};
+  const std::int64_t give_up = first + seconds_to_ns(settings_.max_run_time_s);
   std::int64_t linger_until = -1;
   {
     const std::lock_guard lock(mutex_);
@@ -154,46 +212,15 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
   }
   while (!stop.load()) {
     const std::int64_t now = wall_clock_ns();
-    std::optional<msg::StateStamped> truth;
-    std::optional<msg::StateEnclosure> pose;
-    StateBox pose_box;
-    bool goal = false;
-    {
-      const std::lock_guard lock(mutex_);
-      controller_.advance(now);
-      const std::int64_t t = controller_.time_ns();
-      if (now >= next_truth) {
-        const Eigen::Vector3d& x = controller_.true_state();
-        truth = msg::StateStamped{{time_from_ns(t), settings_.frame_id}, x[0], x[1], x[2]};
-        ++counts_.ground_truth;
-        next_truth = next_tick(next_truth, now, truth_period);
-      }
-      if (now >= next_pose) {
-        counts_.max_pose_lateness_ns = std::max(counts_.max_pose_lateness_ns, now - next_pose);
-        pose_box = controller_.measure();
-        pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
-        next_pose = next_tick(next_pose, now, pose_period);
-      }
-      goal = controller_.goal_reached();
-    }
-    if (truth) truth_.write(*truth);
-    if (pose) {
-      pose_.write(*pose);
-      midpoint_.write(midpoint_message(pose_box, pose->header));
-    }
+    const bool goal = tick(now, due);
     print_events(out, err);
-    if (now >= next_status) {
-      publish_status(now);
-      next_status = next_tick(next_status, now, status_period);
-    }
     if (goal && linger_until < 0) {
       linger_until = now + seconds_to_ns(settings_.linger_s);
       publish_status(now);
     }
     if (goal && now >= linger_until) {
       publish_status(now);
-      out << "goal reached: exiting with status 0 (worst pose delay "
-          << static_cast<double>(counts_.max_pose_lateness_ns) * 1e-6 << " ms)" << std::endl;
+      out << "goal reached: exiting with status 0 (" << timing_text() << ")" << std::endl;
       return kExitGoalReached;
     }
     if (!goal && now >= give_up) {
@@ -202,13 +229,12 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
           << " s: exiting with status 1" << std::endl;
       return kExitGoalNotReached;
     }
-    const std::int64_t wake = std::min({next_truth, next_pose, next_status});
+    const std::int64_t wake = std::min({due.truth, due.pose, due.status});
     const std::int64_t nap = std::clamp<std::int64_t>(wake - wall_clock_ns(), 0, 10'000'000);
     std::this_thread::sleep_for(std::chrono::nanoseconds(nap));
   }
   publish_status(wall_clock_ns());
-  out << "shutdown requested: exiting with status 0 (worst pose delay "
-      << static_cast<double>(counts_.max_pose_lateness_ns) * 1e-6 << " ms)" << std::endl;
+  out << "shutdown requested: exiting with status 0 (" << timing_text() << ")" << std::endl;
   return 0;
 }
 

@@ -43,6 +43,19 @@ class PlantNode {
   int run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
 
  private:
+  /// When each periodic publication is next due, and the periods [ns].
+  struct Schedule {
+    std::int64_t truth, pose, status;
+    std::int64_t truth_period, pose_period, status_period;
+  };
+
+  /// Advances the simulation to `now` and publishes what is due; returns whether the goal is
+  /// reached.
+  bool tick(std::int64_t now, Schedule& due);
+  /// Writes and records the slowest write (a blocking vendor write would show here).
+  template <class T>
+  void timed_write(dds::Writer<T>& writer, const T& sample);
+  std::string timing_text();
   void on_command(const msg::Command& command);
   void on_silence(Silence cause);
   void publish_status(std::int64_t now_ns);

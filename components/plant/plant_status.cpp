@@ -43,6 +43,11 @@ msg::DiagnosticArray make_plant_status(const PlantController& controller,
   late.precision(1);
   late << std::fixed << static_cast<double>(counts.max_pose_lateness_ns) * 1e-6;
   add(s, k::kMaxPoseLateness, late.str());
+  std::ostringstream write;
+  write.precision(1);
+  write << std::fixed << static_cast<double>(counts.max_write_ns) * 1e-6;
+  add(s, k::kMaxWrite, write.str());
+  add(s, k::kMaxWriteTopic, counts.max_write_topic);
   add(s, k::kReceived, c.received);
   add(s, k::kAccepted, c.accepted);
   add(s, k::kRefused, c.refused_total());

@@ -15,6 +15,9 @@ struct PublishCounts {
   /// Largest delay of a pose publication after its due time [ns]: how long the process went
   /// without the CPU (the machine's load, not the method).
   std::int64_t max_pose_lateness_ns = 0;
+  /// Longest single DDS write [ns] and its topic (a vendor blocking the publisher shows here).
+  std::int64_t max_write_ns = 0;
+  std::string max_write_topic;
 };
 
 /// One DiagnosticStatus named `node_name` (level OK while all is well, WARN after a safe stop or

@@ -172,8 +172,12 @@ int run(int argc, char** argv) {
   std::cout << "\n[demo] " << vtt::demo::to_text(summary);
   const bool figure = record.tube.has_value();
   if (figure) {
-    const std::string caption = "Figure 6: " + std::to_string(record.truth.size()) +
-                                " ground-truth samples, " + summary.vendors;
+    const std::string caption = "Figure 6 (vtt_demo): goal " +
+                                std::string(summary.goal_reached ? "reached" : "NOT reached") +
+                                ", " +
+                                std::to_string(summary.truth_samples - summary.truth_outside) +
+                                "/" + std::to_string(summary.truth_samples) +
+                                " ground-truth samples inside the tube; " + summary.vendors;
     vtt::demo::write_figure6(record, (out / "fig6.svg").string(), caption);
     vtt::demo::write_figure6(record, (out / "fig6.png").string(), caption);
   } else {

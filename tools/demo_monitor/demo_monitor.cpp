@@ -1,5 +1,6 @@
 #include "demo_monitor/demo_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -79,9 +80,8 @@ DemoMonitor::DemoMonitor(const MonitorOptions& options)
                                                }));
   r.reference.emplace(participant_.create_reader<msg::MarkerArray>(
       options.reference_topic, qos_.at("markers"),
-      [this, ns = options.reference_ns](const msg::MarkerArray& m, const dds::SampleInfo&) {
-        on_markers(m, ns);
-      }));
+      [this, ns = options.reference_ns, command_ns = options.command_ns](
+          const msg::MarkerArray& m, const dds::SampleInfo&) { on_markers(m, ns, command_ns); }));
   r.status.emplace(participant_.create_reader<msg::DiagnosticArray>(
       plant_node::kDiagnosticsTopic, qos_.at("status"),
       [this](const msg::DiagnosticArray& a, const dds::SampleInfo&) { on_status(a); }));
@@ -119,7 +119,13 @@ void DemoMonitor::on_truth(const msg::StateStamped& s) {
   }
 }
 
-void DemoMonitor::on_markers(const msg::MarkerArray& m, const std::string& ns) {
+void DemoMonitor::on_markers(const msg::MarkerArray& m, const std::string& ns,
+                             const std::string& command_ns) {
+  if (!command_ns.empty() && std::none_of(m.markers.begin(), m.markers.end(), [&](const auto& k) {
+        return k.action == msg::Marker::kAdd && k.ns == command_ns;
+      })) {
+    return;
+  }
   const std::lock_guard lock(mutex_);
   for (const msg::Marker& marker : m.markers) {
     if (marker.action != msg::Marker::kAdd || marker.ns != ns) continue;

@@ -22,6 +22,10 @@ struct MonitorOptions {
   /// markers in namespace `reference_ns` (its Hermite spline) are the reference points.
   std::string reference_topic = "/vtt/tracker/markers";
   std::string reference_ns = "reference";
+  /// Only arrays that also hold a marker of this namespace count (the tracker's validated
+  /// horizon enclosure: a command was sent in that cycle, so the reference point was used;
+  /// other cycles publish a placeholder reference). Empty: every array.
+  std::string command_ns = "horizon_enclosure";
 };
 
 /// The live view: where the robot is along the tube, and the counters so far.
@@ -59,7 +63,7 @@ class DemoMonitor {
  private:
   void on_truth(const msg::StateStamped& s);
   void on_tube(const msg::Tube& t);
-  void on_markers(const msg::MarkerArray& m, const std::string& ns);
+  void on_markers(const msg::MarkerArray& m, const std::string& ns, const std::string& command_ns);
   void on_status(const msg::DiagnosticArray& a);
 
   mutable std::mutex mutex_;  // guards record_, live_, live_*
