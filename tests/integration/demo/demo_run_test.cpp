@@ -12,6 +12,7 @@
 
 #include "../launch/launcher_process.hpp"
 #include "../launch/temp_dir.hpp"
+#include "../plant/domain_lease.hpp"
 #include "demo_monitor/demo_monitor.hpp"
 #include "demo_monitor/figure6.hpp"
 #include "demo_monitor/run_summary.hpp"
@@ -27,8 +28,10 @@ const std::string kSource = VTT_SOURCE_DIR;
 struct Mix {
   const char* name;
   const char* launch_file;
-  int domain;  // distinct per test, so ctest -j runs them side by side
 };
+
+// The demo tests' domains: 150-159, one per running test, so that ctest -j and runs from other
+// build trees at the same time never share one (domain_lease.hpp).
 
 /// The last `n` lines of a process's output, for failure messages.
 std::string tail(const std::string& text, std::size_t n = 60) {
@@ -43,11 +46,13 @@ class DemoRun : public ::testing::TestWithParam<Mix> {};
 
 TEST_P(DemoRun, ReachesTheGoalInsideTheTubeWithoutDeadlineMisses) {
   const Mix mix = GetParam();
+  const ::vtt::testing::DomainLease lease(150, 10);
+  const int domain = lease.domain();
   const std::string vendor_xml = kSource + "/config/dds/loopback.{vendor}.xml";
-  ::setenv("ROS_DOMAIN_ID", std::to_string(mix.domain).c_str(), 1);
+  ::setenv("ROS_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   ::setenv("VTT_DDS_CONFIG", vendor_xml.c_str(), 1);
   TempDir logs;
-  DemoMonitor monitor({{dds::Vendor::kCycloneDds, mix.domain, "demo_test", "/", vendor_xml},
+  DemoMonitor monitor({{dds::Vendor::kCycloneDds, domain, "demo_test", "/", vendor_xml},
                        kSource + "/config/qos/vtt.yaml"});
   LauncherProcess launch(VTT_LAUNCH_EXE, {"--timeout", "240", "--log-dir", logs.path(),
                                           kSource + "/bringup/" + mix.launch_file});
@@ -88,16 +93,18 @@ TEST_P(DemoRun, ReachesTheGoalInsideTheTubeWithoutDeadlineMisses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, DemoRun,
-                         ::testing::Values(Mix{"cyclonedds", "demo_cyclonedds.launch.yaml", 151},
-                                           Mix{"fastdds", "demo_fastdds.launch.yaml", 152},
-                                           Mix{"mixed", "demo_mixed.launch.yaml", 153}),
+                         ::testing::Values(Mix{"cyclonedds", "demo_cyclonedds.launch.yaml"},
+                                           Mix{"fastdds", "demo_fastdds.launch.yaml"},
+                                           Mix{"mixed", "demo_mixed.launch.yaml"}),
                          [](const auto& p) { return std::string(p.param.name); });
 
 TEST(DemoProgram, RunsTheDefaultDemoAndWritesSummaryAndFigure) {
+  const ::vtt::testing::DomainLease lease(150, 10);
   TempDir out;
   const std::string vendor_xml = kSource + "/config/dds/loopback.{vendor}.xml";
-  LauncherProcess demo(VTT_DEMO_EXE, {"--out", out.path(), "--domain", "154", "--dds-config",
-                                      vendor_xml, "--timeout", "240"});
+  LauncherProcess demo(VTT_DEMO_EXE,
+                       {"--out", out.path(), "--domain", std::to_string(lease.domain()),
+                        "--dds-config", vendor_xml, "--timeout", "240"});
   const int status = demo.wait(300);
   std::ifstream json(out.file("summary.json"));
   std::stringstream text;

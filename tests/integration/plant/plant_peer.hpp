@@ -54,6 +54,8 @@ class PlantPeer {
   }
 
   void send(const msg::Command& c) { command_->write(c); }
+  /// Deletes the command writer, as a tracker that exits does.
+  void drop_command_writer() { command_.reset(); }
 
   std::vector<Truth> truths() const {
     const std::lock_guard lock(mutex_);

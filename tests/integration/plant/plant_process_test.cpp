@@ -13,6 +13,7 @@
 
 #include "../launch/launcher_process.hpp"
 #include "../launch/temp_dir.hpp"
+#include "domain_lease.hpp"
 #include "plant_peer.hpp"
 
 namespace vtt::plant_node::testing {
@@ -20,6 +21,11 @@ namespace {
 
 using launch::testing::LauncherProcess;
 using launch::testing::TempDir;
+using Lease = ::vtt::testing::DomainLease;
+
+/// The plant tests' domains: 140-149, one per running test (domain_lease.hpp).
+constexpr int kFirstDomain = 140;
+constexpr int kDomains = 10;
 
 const std::string kSource = VTT_SOURCE_DIR;
 
@@ -58,10 +64,34 @@ std::int64_t last_motion_ns(const std::vector<Truth>& t) {
   return last;
 }
 
-class PlantRefusal : public ::testing::TestWithParam<std::pair<const char*, int>> {};
+/// Phase 1 of the refusal test: seven bad commands, each refused for its own reason, and the
+/// robot does not move.
+void send_only_bad_commands(PlantPeer& peer, std::uint64_t& seq, LauncherProcess& plant) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  peer.send(command(++seq, 0.5, 0.0, -20, 300));    // late: started 20 ms ago
+  peer.send(command(++seq, 0.5, 0.0, -2000, 300));  // expired
+  peer.send(command(++seq, 3.0, 0.0, 150, 300));    // v out of bounds
+  peer.send(command(++seq, 0.5, -7.0, 150, 300));   // u out of bounds
+  peer.send(command(++seq, nan, 0.0, 150, 300));    // non-finite
+  peer.send(command(++seq, 0.5, std::numeric_limits<double>::infinity(), 150, 300));
+  peer.send(command(++seq, 0.5, 0.0, 5000, 300));  // too far ahead
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("commands_received") >= 7; }, 10))
+      << plant.err();
+  EXPECT_EQ(peer.count("commands_accepted"), 0u);
+  EXPECT_EQ(peer.count("refused.late"), 1u);
+  EXPECT_EQ(peer.count("refused.expired"), 1u);
+  EXPECT_EQ(peer.count("refused.out_of_bounds"), 2u);
+  EXPECT_EQ(peer.count("refused.non_finite"), 2u);
+  EXPECT_EQ(peer.count("refused.too_early"), 1u);
+  EXPECT_TRUE(stationary(peer.truths(), 0)) << "a refused command moved the robot";
+}
+
+class PlantRefusal : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
-  const auto [vendor, domain] = GetParam();
+  const char* vendor = GetParam();
+  const Lease lease(kFirstDomain, kDomains);
+  const int domain = lease.domain();
   // A 300 ms deadline and commands sent every 50 ms, starting 150 ms ahead: generous enough that
   // a loaded machine neither misses the deadline nor delivers a valid command late.
   auto plant = start_plant(vendor, domain, {"command_deadline_s:=0.3", "max_run_time_s:=120.0"});
@@ -71,26 +101,11 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   const Truth start = peer.truths().front();
 
   // 1. Bad commands alone: every one refused, the robot does not move.
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   std::uint64_t seq = 100;
-  peer.send(command(++seq, 0.5, 0.0, -20, 300));    // late: started 20 ms ago
-  peer.send(command(++seq, 0.5, 0.0, -2000, 300));  // expired
-  peer.send(command(++seq, 3.0, 0.0, 150, 300));    // v out of bounds
-  peer.send(command(++seq, 0.5, -7.0, 150, 300));   // u out of bounds
-  peer.send(command(++seq, nan, 0.0, 150, 300));    // non-finite
-  peer.send(command(++seq, 0.5, std::numeric_limits<double>::infinity(), 150, 300));
-  peer.send(command(++seq, 0.5, 0.0, 5000, 300));  // too far ahead
-  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("commands_received") >= 7; }, 10))
-      << plant->err();
-  EXPECT_EQ(peer.count("commands_accepted"), 0u);
-  EXPECT_EQ(peer.count("refused.late"), 1u);
-  EXPECT_EQ(peer.count("refused.expired"), 1u);
-  EXPECT_EQ(peer.count("refused.out_of_bounds"), 2u);
-  EXPECT_EQ(peer.count("refused.non_finite"), 2u);
-  EXPECT_EQ(peer.count("refused.too_early"), 1u);
-  EXPECT_TRUE(stationary(peer.truths(), 0)) << "a refused command moved the robot";
+  send_only_bad_commands(peer, seq, *plant);
 
   // 2. Valid commands: the robot moves; bad ones in between change nothing.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   const msg::Command first_valid = command(++seq, 0.5, 0.0, 150, 300);
   peer.send(first_valid);
   for (int k = 0; k < 20; ++k) {
@@ -138,14 +153,15 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   EXPECT_NE(plant->out().find("shutdown requested"), std::string::npos) << plant->out();
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, PlantRefusal,
-                         ::testing::Values(std::pair{"cyclonedds", 141}, std::pair{"fastdds", 142}),
-                         [](const auto& p) { return std::string(p.param.first); });
+INSTANTIATE_TEST_SUITE_P(Vendors, PlantRefusal, ::testing::Values("cyclonedds", "fastdds"),
+                         [](const auto& p) { return std::string(p.param); });
 
 TEST(PlantProcess, StopsWhenTheOnlyCommandExpires) {
+  const Lease lease(kFirstDomain, kDomains);
   // A deadline longer than the test: only the command's own window can stop the robot.
-  auto plant = start_plant("cyclonedds", 143, {"command_deadline_s:=30.0"});
-  PlantPeer peer(dds::Vendor::kCycloneDds, 143, vendor_xml(), kSource + "/config/qos/vtt.yaml");
+  auto plant = start_plant("cyclonedds", lease.domain(), {"command_deadline_s:=30.0"});
+  PlantPeer peer(dds::Vendor::kCycloneDds, lease.domain(), vendor_xml(),
+                 kSource + "/config/qos/vtt.yaml");
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.status().has_value(); }, 30)) << plant->err();
   peer.send(command(1, 0.8, 0.0, 150, 400));
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("safe_stops") == 1; }, 10))
@@ -164,7 +180,44 @@ TEST(PlantProcess, StopsWhenTheOnlyCommandExpires) {
   EXPECT_EQ(plant->wait(10), 0) << plant->err();
 }
 
+class PlantTrackerGone : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlantTrackerGone, StopsAtOnceWhenTheTrackerGoesAway) {
+  // Long deadline and horizon: only the writer's disappearance can stop the robot early. A
+  // Cyclone reader learns it from the writer's removal at once; a Fast DDS reader of a Cyclone
+  // writer only when the liveliness lease (500 ms, QoS "command") expires.
+  const char* vendor = GetParam();
+  const Lease lease(kFirstDomain, kDomains);
+  const int domain = lease.domain();
+  auto plant =
+      start_plant(vendor, domain, {"command_deadline_s:=30.0", "max_command_horizon_s:=3.0"});
+  PlantPeer peer(dds::Vendor::kCycloneDds, domain, vendor_xml(), kSource + "/config/qos/vtt.yaml");
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.status().has_value(); }, 30)) << plant->err();
+  peer.send(command(1, 0.5, 0.0, 100, 3000));
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.value("state") == "moving"; }, 10));
+  const std::int64_t dropped_ns = wall_clock_ns();
+  peer.drop_command_writer();
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tracker_lost") == 1; }, 10))
+      << plant->err() << "\nstate: " << peer.value("state");
+  EXPECT_NE(peer.value("state").find("gone"), std::string::npos) << peer.value("state");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::vector<Truth> t = peer.truths();
+  const std::int64_t stopped_ns = last_motion_ns(t);
+  EXPECT_TRUE(stationary(t, stopped_ns));
+  // The command's window ran until 3 s after it was sent; the plant stopped long before.
+  const double stop_after_s = static_cast<double>(stopped_ns - dropped_ns) * 1e-9;
+  RecordProperty("stop_after_writer_gone_ms", std::to_string(stop_after_s * 1e3));
+  EXPECT_LT(stop_after_s, 1.5);
+  EXPECT_EQ(peer.count("command_deadline_misses"), 0u);
+  plant->signal(SIGINT);
+  EXPECT_EQ(plant->wait(10), 0) << plant->err();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, PlantTrackerGone, ::testing::Values("cyclonedds", "fastdds"),
+                         [](const auto& p) { return std::string(p.param); });
+
 TEST(PlantProcess, ReportsTheGoalAndExitsWithStatusZero) {
+  const Lease lease(kFirstDomain, kDomains);
   // A scenario whose goal contains the start box: the braked robot is in the goal at once.
   TempDir dir;
   std::ifstream in(kSource + "/config/scenarios/reference.yaml");
@@ -175,15 +228,17 @@ TEST(PlantProcess, ReportsTheGoalAndExitsWithStatusZero) {
   ASSERT_NE(yaml.find(goal), std::string::npos);
   yaml.replace(yaml.find(goal), goal.size(), "goal: {x: [0.5, 1.5], y: [0.5, 1.5], theta: any}");
   const std::string scenario = dir.write("goal_at_start.yaml", yaml);
-  auto plant = start_plant("fastdds", 144, {"linger_s:=1.0"}, scenario);
-  PlantPeer peer(dds::Vendor::kCycloneDds, 144, vendor_xml(), kSource + "/config/qos/vtt.yaml");
+  auto plant = start_plant("fastdds", lease.domain(), {"linger_s:=1.0"}, scenario);
+  PlantPeer peer(dds::Vendor::kCycloneDds, lease.domain(), vendor_xml(),
+                 kSource + "/config/qos/vtt.yaml");
   EXPECT_EQ(plant->wait(30), 0) << plant->err();
   EXPECT_NE(plant->out().find("goal reached"), std::string::npos) << plant->out();
   EXPECT_EQ(peer.value("goal_reached"), "true");
 }
 
 TEST(PlantProcess, ExitsWithStatusOneWhenTheGoalIsNotReachedInTime) {
-  auto plant = start_plant("cyclonedds", 145, {"max_run_time_s:=1.0"});
+  const Lease lease(kFirstDomain, kDomains);
+  auto plant = start_plant("cyclonedds", lease.domain(), {"max_run_time_s:=1.0"});
   EXPECT_EQ(plant->wait(30), 1) << plant->err();
   EXPECT_NE(plant->err().find("goal not reached"), std::string::npos) << plant->err();
 }
