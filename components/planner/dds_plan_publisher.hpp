@@ -1,10 +1,12 @@
 #pragma once
 /// PlanPublisher over the vendor-neutral DDS transport: /vtt/tube with QoS profile "tube"
 /// (reliable, transient local, depth 1), /vtt/planner/markers with "markers", /diagnostics with
-/// "status" (config/qos/vtt.yaml).
+/// "status" (config/qos/vtt.yaml). The participant's ros_discovery_info lists the node and these
+/// writers, so `ros2 node info /planner` shows its publishers.
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
 #include "planner/plan_publisher.hpp"
+#include "ros2/graph/node_graph.hpp"
 
 namespace vtt::planner_node {
 
@@ -23,6 +25,7 @@ class DdsPlanPublisher final : public PlanPublisher {
 
  private:
   dds::Participant participant_;
+  ros2::NodeGraph graph_;
   dds::Writer<msg::Tube> tube_;
   dds::Writer<msg::MarkerArray> markers_;
   dds::Writer<msg::DiagnosticArray> status_;

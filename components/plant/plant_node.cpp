@@ -67,6 +67,7 @@ PlantNode::PlantNode(const dds::ParticipantOptions& participant,
       controller_(controller_settings(scenario, settings), epoch_ns_),
       qos_(dds::load_qos_profiles(settings.qos_file)),
       participant_(participant),
+      graph_(participant_),
       pose_(participant_.create_writer<msg::StateEnclosure>(
           identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_period_s),
           {}, TopicNaming::kRaw)),
@@ -76,6 +77,10 @@ PlantNode::PlantNode(const dds::ParticipantOptions& participant,
                                                            truth_qos(qos_), {}, TopicNaming::kRaw)),
       status_(participant_.create_writer<msg::DiagnosticArray>(
           identity.dds_topic(kDiagnosticsTopic), qos_.at("status"), {}, TopicNaming::kRaw)) {
+  graph_.add(pose_);
+  graph_.add(midpoint_);
+  graph_.add(truth_);
+  graph_.add(status_);
   dds::ReaderEvents events;
   events.deadline_missed = [this](const dds::CountStatus&) {
     on_silence(Silence::kDeadlineMissed);
@@ -100,6 +105,7 @@ PlantNode::PlantNode(const dds::ParticipantOptions& participant,
       with_deadline(qos_.at("command"), settings.command_deadline_s),
       [this](const msg::Command& c, const dds::SampleInfo&) { on_command(c); }, std::move(events),
       TopicNaming::kRaw));
+  graph_.add(*command_);
 }
 
 PlantNode::~PlantNode() { command_.reset(); }

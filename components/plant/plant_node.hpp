@@ -19,6 +19,7 @@
 #include "plant/plant_controller.hpp"
 #include "plant/plant_settings.hpp"
 #include "plant/plant_status.hpp"
+#include "ros2/graph/node_graph.hpp"
 
 namespace vtt::plant_node {
 
@@ -70,6 +71,7 @@ class PlantNode {
   std::string qos_problem_;
   dds::QosProfiles qos_;
   dds::Participant participant_;
+  ros2::NodeGraph graph_;  // ros_discovery_info: `ros2 node info` lists every endpoint below
   dds::Writer<msg::StateEnclosure> pose_;
   dds::Writer<msg::PoseStamped> midpoint_;
   dds::Writer<msg::StateStamped> truth_;

@@ -29,6 +29,7 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
       loop_(settings, scenario, plant_node::wall_clock_ns()),
       qos_(dds::load_qos_profiles(settings.qos_file)),
       participant_(participant),
+      graph_(participant_),
       command_(participant_.create_writer<msg::Command>(
           identity.dds_topic(kCommandTopic),
           with_deadline(qos_.at("command"), settings.tracker.control_period_s), {},
@@ -37,6 +38,9 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
           identity.dds_topic(kMarkersTopic), qos_.at("markers"), {}, TopicNaming::kRaw)),
       status_(participant_.create_writer<msg::DiagnosticArray>(
           identity.dds_topic(kDiagnosticsTopic), qos_.at("status"), {}, TopicNaming::kRaw)) {
+  graph_.add(command_);
+  graph_.add(markers_);
+  graph_.add(status_);
   tube_.emplace(participant_.create_reader<msg::Tube>(
       identity.dds_topic(kTubeTopic), qos_.at("tube"),
       [this](const msg::Tube& t, const dds::SampleInfo&) {
@@ -56,6 +60,8 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
         loop_.on_pose(p, plant_node::wall_clock_ns());
       },
       std::move(events), TopicNaming::kRaw));
+  graph_.add(*tube_);
+  graph_.add(*pose_);
 }
 
 TrackerNode::~TrackerNode() {

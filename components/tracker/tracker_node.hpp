@@ -14,6 +14,7 @@
 #include "core/scenario/scenario.hpp"
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "ros2/graph/node_graph.hpp"
 #include "tracker/node_settings.hpp"
 #include "tracker/tracker_loop.hpp"
 
@@ -40,6 +41,7 @@ class TrackerNode {
   std::vector<std::string> pending_;  // log lines from the callbacks
   dds::QosProfiles qos_;
   dds::Participant participant_;
+  ros2::NodeGraph graph_;  // ros_discovery_info: `ros2 node info` lists every endpoint below
   dds::Writer<msg::Command> command_;
   dds::Writer<msg::MarkerArray> markers_;
   dds::Writer<msg::DiagnosticArray> status_;
