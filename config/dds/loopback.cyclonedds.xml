@@ -17,5 +17,13 @@
         <Peer Address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- Ask for a 4 MiB receive buffer, accept what the kernel grants (min="default"): the
+           kernel caps the request at net.core.rmem_max (Debian default 212992 bytes), and an
+           explicit min above the granted size makes Cyclone refuse to create the domain.
+           A 10^5-box tube (12.8 MB) from Fast DDS arrives intact either way (reliable repairs
+           dropped fragments), but ~2x slower with 212992-byte buffers (BENCHMARKS.md, Latency). -->
+      <SocketReceiveBufferSize min="default" max="4MiB"/>
+    </Internal>
   </Domain>
 </CycloneDDS>

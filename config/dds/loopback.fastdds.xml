@@ -2,15 +2,15 @@
 <!-- Fast DDS 2.9, loopback only, no multicast (tests; a machine without a network): UDPv4 on
      127.0.0.1 only, no built-in transports (so no shared memory either), discovery by unicast
      to the initial peer 127.0.0.1 (participant ids 0..maxInitialPeersRange-1 are probed).
-     Interoperates with loopback.cyclonedds.xml. -->
+     Interoperates with loopback.cyclonedds.xml. 4 MiB socket buffers: see default.fastdds.xml. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>vtt_udp_loopback</transport_id>
         <type>UDPv4</type>
-        <sendBufferSize>1048576</sendBufferSize>
-        <receiveBufferSize>1048576</receiveBufferSize>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <maxInitialPeersRange>10</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
@@ -19,8 +19,8 @@
     </transport_descriptors>
     <participant profile_name="vtt_loopback" is_default_profile="true">
       <rtps>
-        <listenSocketBufferSize>1048576</listenSocketBufferSize>
-        <sendSocketBufferSize>1048576</sendSocketBufferSize>
+        <listenSocketBufferSize>4194304</listenSocketBufferSize>
+        <sendSocketBufferSize>4194304</sendSocketBufferSize>
         <userTransports>
           <transport_id>vtt_udp_loopback</transport_id>
         </userTransports>

@@ -25,3 +25,4 @@ vtt_add_test(dds_shutdown_test
   LIBS vtt_dds_probe_test_support
   LABELS integration dds
   TIMEOUT 120)
+vtt_add_test(dds_large_tube_test SOURCES dds_large_tube_test.cpp LIBS vtt_dds_probe_test_support LABELS integration dds TIMEOUT 300)
