@@ -27,6 +27,7 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
     : settings_(settings),
       node_name_(identity.fully_qualified_name()),
       loop_(settings, scenario, plant_node::wall_clock_ns()),
+      intake_(settings.frame_id, scenario),
       qos_(dds::load_qos_profiles(settings.qos_file)),
       participant_(participant),
       graph_(participant_),
@@ -41,20 +42,27 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
   graph_.add(command_);
   graph_.add(markers_);
   graph_.add(status_);
+  dds::ReaderEvents tube_events;
+  tube_events.rejected = [this](const dds::RejectedSample& r) {
+    const std::lock_guard lock(mutex_);
+    pending_.push_back(intake_.refuse("(malformed, dropped by the transport)", r.reason));
+  };
   tube_.emplace(participant_.create_reader<msg::Tube>(
       identity.dds_topic(kTubeTopic), qos_.at("tube"),
       [this](const msg::Tube& t, const dds::SampleInfo&) {
         const std::lock_guard lock(mutex_);
-        pending_.push_back(loop_.on_tube(t));
+        const auto refusal = intake_.check(t);
+        pending_.push_back(refusal ? intake_.refuse(std::to_string(t.plan_id), *refusal)
+                                   : loop_.on_tube(t));
       },
-      {}, TopicNaming::kRaw));
+      std::move(tube_events), TopicNaming::kRaw));
   dds::ReaderEvents events;
   events.deadline_missed = [this](const dds::CountStatus&) {
     const std::lock_guard lock(mutex_);
     loop_.on_pose_deadline_missed();
   };
   pose_.emplace(participant_.create_reader<msg::StateEnclosure>(
-      identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_period_s),
+      identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_deadline_s),
       [this](const msg::StateEnclosure& p, const dds::SampleInfo&) {
         const std::lock_guard lock(mutex_);
         loop_.on_pose(p, plant_node::wall_clock_ns());
@@ -67,6 +75,12 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
 TrackerNode::~TrackerNode() {
   pose_.reset();
   tube_.reset();
+}
+
+msg::DiagnosticArray TrackerNode::status(std::int64_t now_ns) const {
+  msg::DiagnosticArray a = loop_.status(node_name_, now_ns);
+  intake_.add_status(a.status.front());
+  return a;
 }
 
 int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
@@ -89,7 +103,7 @@ int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostr
       tick = loop_.tick(now);
       log = std::exchange(pending_, {});
       if (now >= next_status) {
-        status = loop_.status(node_name_, now);
+        status = this->status(now);
         next_status = now + status_period;
       }
     }
@@ -101,7 +115,7 @@ int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostr
     for (const std::string& l : tick.warnings) err << "warning: " << l << std::endl;
     if (give_up > 0 && now >= give_up) {
       const std::lock_guard lock(mutex_);
-      status_.write(loop_.status(node_name_, now));
+      status_.write(this->status(now));
       out << "max_run_time_s reached (" << loop_.state_text() << ")" << std::endl;
       return loop_.arrived() ? 0 : 1;
     }
@@ -109,7 +123,7 @@ int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostr
   }
   {
     const std::lock_guard lock(mutex_);
-    status_.write(loop_.status(node_name_, plant_node::wall_clock_ns()));
+    status_.write(this->status(plant_node::wall_clock_ns()));
   }
   out << "shutdown requested: exiting with status 0" << std::endl;
   return 0;

@@ -17,6 +17,7 @@
 #include "ros2/graph/node_graph.hpp"
 #include "tracker/node_settings.hpp"
 #include "tracker/tracker_loop.hpp"
+#include "tracker/tube_intake.hpp"
 
 namespace vtt::tracker_node {
 
@@ -34,10 +35,14 @@ class TrackerNode {
   int run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
 
  private:
+  /// The loop's status plus the intake's keys. Precondition: mutex_ held.
+  msg::DiagnosticArray status(std::int64_t now_ns) const;
+
   NodeSettings settings_;
   std::string node_name_;
-  std::mutex mutex_;  // guards loop_ and pending_
+  std::mutex mutex_;  // guards loop_, intake_ and pending_
   TrackerLoop loop_;
+  TubeIntake intake_;  // refuses a tube before loop_ sees it (tube_intake.hpp)
   std::vector<std::string> pending_;  // log lines from the callbacks
   dds::QosProfiles qos_;
   dds::Participant participant_;

@@ -60,10 +60,14 @@ TEST(Validate, TubeAcceptsAnyGoalHeading) {
 }
 
 TEST(Validate, TubeSizes) {
-  EXPECT_THAT(problem(t::tube(0)), HasSubstr("boxes: 0 elements, expected 1 to 1000000"));
+  EXPECT_THAT(problem(t::tube(0)), HasSubstr("boxes: 0 elements, expected 1 to 200000"));
   Tube m = t::tube(1);
+  m.boxes.resize(kMaxTubeBoxes, m.boxes[0]);
+  EXPECT_EQ(validate(m), std::nullopt);  // the largest allowed (well-formed copies)
   m.boxes.resize(kMaxTubeBoxes + 1, m.boxes[0]);
-  EXPECT_THAT(problem(m), HasSubstr("boxes: 1000001 elements"));
+  EXPECT_THAT(problem(m), HasSubstr("boxes: 200001 elements, expected 1 to 200000"));
+  m.boxes.resize(1'000'000, m.boxes[0]);  // the rogue test's huge tube
+  EXPECT_THAT(problem(m), HasSubstr("boxes: 1000000 elements"));
   m = t::tube(1);
   m.obstacles.resize(kMaxTubeObstacles + 1, m.obstacles[0]);
   EXPECT_THAT(problem(m), HasSubstr("obstacles: 100001 elements"));
