@@ -1,0 +1,354 @@
+// vtt_bench_latency: pose-to-command latency of the running system per DDS vendor mix, with a
+// plain ping-pong over vtt::dds and Cyclone's ddsperf side by side (see --help, BENCHMARKS.md).
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "latency_ddsperf.hpp"
+#include "latency_echo.hpp"
+#include "latency_options.hpp"
+#include "latency_plant_peer.hpp"
+#include "latency_process.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace vtt::bench {
+namespace {
+
+using std::chrono::seconds;
+
+std::atomic<bool> g_stop{false};  // lock-free: async-signal-safe
+extern "C" void request_stop(int /*signal*/) { g_stop.store(true); }
+
+constexpr double kPeriodS = 0.01;        // control period and pose period
+constexpr double kMaxRobotSpeed = 0.7;   // max_reference_speed 0.6 m/s + disturbance
+constexpr double kTargetSlackUs = 50.0;  // issue 7: tracker compute + 50 us over ping-pong
+
+std::optional<double> quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
+}
+
+std::string json_number(std::optional<double> v) {
+  if (!v || !std::isfinite(*v)) return "null";
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << *v;
+  return s.str();
+}
+
+std::string self_exe() {
+  std::vector<char> buf(4096);
+  const ssize_t n = ::readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  if (n <= 0) throw std::runtime_error("cannot read /proc/self/exe");
+  return {buf.data(), static_cast<std::size_t>(n)};
+}
+
+/// CDR size of a Command with `steps` enclosure steps and frame "map" (encapsulation included).
+std::size_t command_bytes(std::size_t steps) { return 4 + 80 + 64 * steps; }
+
+struct MixResult {
+  VendorMix mix;
+  PeerResult tracker;
+  PeerResult pingpong;
+  bool ok = false;
+  std::string error;
+  long tracker_hwm_kb = -1, tracker_rss_first_kb = -1, tracker_rss_last_kb = -1;
+  long echo_hwm_kb = -1, bench_hwm_kb = -1;
+  int tracker_exit = -1;
+};
+
+dds::ParticipantOptions participant(const LatencyOptions& o, const std::string& vendor) {
+  dds::ParticipantOptions p;
+  p.vendor = dds::parse_vendor(vendor);
+  p.domain_id = o.domain;
+  p.node_name = "plant";
+  p.config_file = o.source_dir + "/config/dds/loopback.{vendor}.xml";
+  return p;
+}
+
+double tube_length_m(const LatencyOptions& o) {
+  // Long enough that the robot never reaches the goal (the tracker stops commanding there).
+  return 3.0 + kMaxRobotSpeed * (o.warmup_s + o.duration_s + 60.0);
+}
+
+/// The reference scenario's control, disturbance and sensor bounds (and planner block) around a
+/// workspace that holds the bench's straight tube: the tracker refuses a tube outside its
+/// scenario's workspace. Written to /tmp; returns the path.
+std::string write_bench_scenario(const LatencyOptions& o) {
+  const std::string reference = o.source_dir + "/config/scenarios/reference.yaml";
+  const Scenario sc = scenario::load_scenario(reference);
+  const std::string path = "/tmp/vtt_bench_latency." + std::to_string(::getpid()) + ".yaml";
+  const double length = tube_length_m(o);
+  std::ofstream out(path);
+  out.precision(17);
+  out << "# vtt_bench_latency: " << reference << " around the bench's straight tube\n"
+      << "name: bench_latency\n"
+      << "workspace: {x: [-2, " << length + 2 << "], y: [-2, 2]}\n"
+      << "obstacles: []\n"
+      << "initial: {x: [-0.1, 0.1], y: [-0.1, 0.1], theta: [-0.05, 0.05]}\n"
+      << "goal: {x: [" << length - 0.25 << ", " << length + 0.25
+      << "], y: [-0.25, 0.25], theta: any}\n"
+      << "controls: {v: [" << sc.controls.v_min << ", " << sc.controls.v_max << "], u: ["
+      << sc.controls.u_min << ", " << sc.controls.u_max << "]}\n"
+      << "disturbance: {speed_relative: " << sc.disturbance.dv
+      << ", turn_rate: " << sc.disturbance.du << "}\n"
+      << "sensor: {x: " << sc.sensor.x << ", y: " << sc.sensor.y << ", theta: " << sc.sensor.theta
+      << "}\n"
+      << "tracking_margin: {x: " << sc.tracking_margin.x << ", y: " << sc.tracking_margin.y
+      << ", theta: " << sc.tracking_margin.theta << "}\n";
+  // The planner block as it is (the tracker does not plan; the loader wants it complete).
+  std::ifstream in(reference);
+  bool planner = false;
+  for (std::string line; std::getline(in, line);) {
+    planner = planner || line.rfind("planner:", 0) == 0;
+    if (planner) out << line << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
+  return path;
+}
+
+PeerSettings peer_settings(const LatencyOptions& o, const std::string& vendor, bool simulate) {
+  PeerSettings s;
+  s.participant = participant(o, vendor);
+  s.qos_file = o.source_dir + "/config/qos/vtt.yaml";
+  s.period_s = kPeriodS;
+  s.simulate = simulate;
+  s.scenario = scenario::load_scenario(o.scenario_file);
+  s.tube_length_m = tube_length_m(o);
+  return s;
+}
+
+std::vector<std::string> tracker_argv(const LatencyOptions& o, const std::string& vendor) {
+  return {o.tracker,
+          "--scenario",
+          o.scenario_file,
+          "--dds",
+          vendor,
+          "--domain",
+          std::to_string(o.domain),
+          "--dds-config",
+          o.source_dir + "/config/dds/loopback.{vendor}.xml",
+          "--ros-args",
+          "--params-file",
+          o.source_dir + "/config/tracker.yaml",
+          "-p",
+          "control_period_s:=0.01",
+          "-p",
+          "pose_period_s:=0.01"};
+}
+
+void measure_tracker(const LatencyOptions& o, MixResult& r) {
+  ChildProcess tracker(tracker_argv(o, r.mix.tracker), {}, temp_log_path(r.mix.name + ".tracker"));
+  {
+    PlantPeer peer(peer_settings(o, r.mix.plant, true));
+    if (!peer.wait_for_answer(60)) {
+      r.error = "no command from the tracker within 60 s; its log " + tracker.log_path() + ":\n" +
+                tracker.log_tail(15);
+      return;
+    }
+    std::cerr << "  " << r.mix.name << ": tracker answers; measuring " << o.duration_s << " s\n";
+    r.tracker = peer.run(o.warmup_s, o.duration_s, [&](double t) {
+      const long rss = proc_status_kb(tracker.pid(), "VmRSS:");
+      if (r.tracker_rss_first_kb < 0) r.tracker_rss_first_kb = rss;
+      r.tracker_rss_last_kb = rss;
+      const auto whole = static_cast<long>(t);
+      if (whole % (o.duration_s > 60 ? 30 : 5) == 0) {
+        std::cerr << "  " << r.mix.name << ": " << whole << " s, tracker RSS " << rss << " kB\n";
+      }
+    });
+    r.tracker_hwm_kb = proc_status_kb(tracker.pid(), "VmHWM:");
+  }
+  r.tracker_exit = tracker.stop(seconds(5));
+  r.ok = true;
+}
+
+void measure_pingpong(const LatencyOptions& o, MixResult& r) {
+  const std::size_t steps = std::max<std::size_t>(r.tracker.enclosure_steps, 1);
+  ChildProcess echo({self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain",
+                     std::to_string(o.domain), "--steps", std::to_string(steps)},
+                    {"VTT_BENCH_SOURCE_DIR=" + o.source_dir}, temp_log_path(r.mix.name + ".echo"));
+  PlantPeer peer(peer_settings(o, r.mix.plant, false));
+  if (!peer.wait_for_answer(60)) {
+    r.error = "no answer from the echo within 60 s; its log " + echo.log_path() + ":\n" +
+              echo.log_tail(15);
+    r.ok = false;
+    return;
+  }
+  r.pingpong = peer.run(0.5, o.pingpong_s, {});
+  r.echo_hwm_kb = proc_status_kb(echo.pid(), "VmHWM:");
+  echo.stop(seconds(5));
+}
+
+MixResult run_mix(const LatencyOptions& o, const VendorMix& mix) {
+  MixResult r;
+  r.mix = mix;
+  std::cerr << "mix " << mix.name << " (plant " << mix.plant << ", tracker " << mix.tracker
+            << ")\n";
+  measure_tracker(o, r);
+  if (r.ok) measure_pingpong(o, r);
+  r.bench_hwm_kb = proc_status_kb(::getpid(), "VmHWM:");
+  return r;
+}
+
+struct Verdict {
+  std::optional<double> median, p99, pp_median, pp_p99, cycle_median, cycle_p99, added;
+  bool met = false;
+  std::uint64_t misses = 0;
+};
+
+Verdict verdict(const MixResult& r) {
+  Verdict v;
+  v.median = quantile(r.tracker.latency_us, 0.5);
+  v.p99 = quantile(r.tracker.latency_us, 0.99);
+  v.pp_median = quantile(r.pingpong.latency_us, 0.5);
+  v.pp_p99 = quantile(r.pingpong.latency_us, 0.99);
+  v.cycle_median = quantile(r.tracker.tracker_cycle_us, 0.5);
+  v.cycle_p99 = quantile(r.tracker.tracker_cycle_us, 0.99);
+  v.misses = r.tracker.misses;
+  if (v.median && v.pp_median) v.added = *v.median - *v.pp_median;
+  v.met = r.ok && v.added && v.cycle_median && *v.added <= *v.cycle_median + kTargetSlackUs &&
+          v.misses == 0;
+  return v;
+}
+
+std::string json_line(const LatencyOptions& o, const MixResult& r, const DdsperfResult& perf) {
+  const Verdict v = verdict(r);
+  const PeerResult& t = r.tracker;
+  std::ostringstream s;
+  s << "{\"mix\":\"" << r.mix.name << "\",\"samples\":" << t.latency_us.size()
+    << ",\"median_us\":" << json_number(v.median) << ",\"p99_us\":" << json_number(v.p99)
+    << ",\"pingpong_median_us\":" << json_number(v.pp_median)
+    << ",\"ddsperf_median_us\":" << json_number(perf.median_us)
+    << ",\"deadline_misses\":" << v.misses << ",\"pingpong_p99_us\":" << json_number(v.pp_p99)
+    << ",\"pingpong_samples\":" << r.pingpong.latency_us.size()
+    << ",\"pingpong_deadline_misses\":" << r.pingpong.misses
+    << ",\"tracker_cycle_median_us\":" << json_number(v.cycle_median)
+    << ",\"tracker_cycle_p99_us\":" << json_number(v.cycle_p99)
+    << ",\"tracker_cycle_samples\":" << t.tracker_cycle_us.size()
+    << ",\"added_us\":" << json_number(v.added) << ",\"target_met\":" << (v.met ? "true" : "false")
+    << ",\"poses\":" << t.poses << ",\"unmatched_commands\":" << t.unmatched
+    << ",\"dds_deadline_events\":" << t.deadline_events
+    << ",\"refused_by_plant\":" << t.refused_by_plant
+    << ",\"plant_late_wakeups\":" << t.late_wakeups
+    << ",\"command_bytes\":" << command_bytes(t.enclosure_steps)
+    << ",\"distance_m\":" << json_number(t.distance_m) << ",\"duration_s\":" << o.duration_s
+    << ",\"load\":" << (o.load ? "true" : "false")
+    << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
+    << ",\"tracker_rss_growth_kb\":" << (r.tracker_rss_last_kb - r.tracker_rss_first_kb)
+    << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
+    << ",\"tracker_exit\":" << r.tracker_exit;
+  if (!r.error.empty()) s << ",\"error\":\"failed (see stderr)\"";
+  s << "}";
+  return s.str();
+}
+
+void print_human(const MixResult& r, const DdsperfResult& perf) {
+  const Verdict v = verdict(r);
+  std::printf(
+      "%-16s samples %5zu  median %7s us  p99 %7s us | ping-pong median %6s p99 %6s us | "
+      "ddsperf %6s us | tracker cycle median %6s us | added %6s us | misses %llu | %s\n",
+      r.mix.name.c_str(), r.tracker.latency_us.size(), json_number(v.median).c_str(),
+      json_number(v.p99).c_str(), json_number(v.pp_median).c_str(), json_number(v.pp_p99).c_str(),
+      json_number(perf.median_us).c_str(), json_number(v.cycle_median).c_str(),
+      json_number(v.added).c_str(), static_cast<unsigned long long>(v.misses),
+      v.met ? "target met" : "target NOT met");
+  std::printf("%-16s RSS peak kB: tracker %ld (growth %ld), echo %ld, bench %ld\n", "",
+              r.tracker_hwm_kb, r.tracker_rss_last_kb - r.tracker_rss_first_kb, r.echo_hwm_kb,
+              r.bench_hwm_kb);
+}
+
+int run_bench(LatencyOptions o) {
+  o.scenario_file = write_bench_scenario(o);
+  std::optional<ChildProcess> load;
+  if (o.load) {
+    load.emplace(std::vector<std::string>{self_exe(), "--busy"}, std::vector<std::string>{},
+                 temp_log_path("load"));
+    std::cerr << "load: busy-loop process " << load->pid() << "\n";
+  }
+  std::vector<MixResult> results;
+  for (const VendorMix& mix : o.mixes) {
+    if (g_stop.load()) break;
+    results.push_back(run_mix(o, mix));
+    if (!results.back().ok) std::cerr << "  " << mix.name << ": " << results.back().error << "\n";
+  }
+  DdsperfResult perf;
+  if (o.ddsperf_s > 0 && !g_stop.load()) {
+    const std::size_t steps = results.empty() ? 1 : results.front().tracker.enclosure_steps;
+    std::cerr << "ddsperf ping/pong, " << command_bytes(steps) << " bytes at 100 Hz\n";
+    perf = run_ddsperf(o.domain, command_bytes(steps), 1.0 / kPeriodS, o.ddsperf_s,
+                       o.source_dir + "/config/dds/loopback.cyclonedds.xml");
+    if (!perf.median_us) std::cerr << "  ddsperf: " << perf.note << "\n";
+  }
+  if (load) load->stop(seconds(2));
+  bool all_ok = !results.empty();
+  for (const MixResult& r : results) {
+    all_ok = all_ok && r.ok;
+    if (o.json) {
+      std::cout << json_line(o, r, perf) << std::endl;
+    } else {
+      print_human(r, perf);
+    }
+  }
+  return all_ok ? 0 : 1;
+}
+
+int run_echo_mode(const LatencyOptions& o) {
+  dds::ParticipantOptions p = participant(o, o.vendor);
+  p.node_name = "echo";
+  return run_echo(p, o.source_dir + "/config/qos/vtt.yaml", kPeriodS, o.steps, g_stop);
+}
+
+int run_busy() {
+  // The other core's load: a pure busy loop (no memory traffic) until SIGINT/SIGTERM.
+  volatile std::uint64_t spin = 0;
+  while (!g_stop.load(std::memory_order_relaxed)) spin = spin + 1;
+  return 0;
+}
+
+}  // namespace
+}  // namespace vtt::bench
+
+int main(int argc, char** argv) {
+  using namespace vtt::bench;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  LatencyOptions options;
+  try {
+    bool help = false;
+    options = parse_latency_options(std::vector<std::string>(argv + 1, argv + argc), help);
+    if (help) {
+      std::fputs(kLatencyUsage, stdout);
+      return 0;
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "vtt_bench_latency: %s (try --help)\n", e.what());
+    return 2;
+  }
+  options.source_dir = VTT_SOURCE_DIR;
+  if (options.tracker.empty()) options.tracker = VTT_TRACKER_EXE;
+  try {
+    switch (options.mode) {
+      case Mode::kEcho:
+        return run_echo_mode(options);
+      case Mode::kBusy:
+        return run_busy();
+      case Mode::kBench:
+        return run_bench(options);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vtt_bench_latency: %s\n", e.what());
+  }
+  return 1;
+}

@@ -1,0 +1,46 @@
+#include "latency_echo.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "dds/transport/participant.hpp"
+#include "dds/transport/qos_profiles.hpp"
+#include "plant/ros_time.hpp"
+
+namespace vtt::bench {
+
+int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_file,
+             double period_s, std::size_t steps, const std::atomic<bool>& stop) {
+  const dds::QosProfiles qos = dds::load_qos_profiles(qos_file);
+  const std::int64_t period_ns = plant_node::seconds_to_ns(period_s);
+  dds::QosProfile command_qos = qos.at("command");
+  command_qos.deadline = std::chrono::nanoseconds(period_ns);
+  dds::Participant p(participant);
+  dds::Writer<msg::Command> command = p.create_writer<msg::Command>("/vtt/cmd", command_qos);
+  msg::Command reply;
+  reply.header.frame_id = "map";
+  // A command that passes validate(): the enclosure's time chain covers [0, horizon].
+  const std::size_t n = steps > 0 ? steps : 1;
+  reply.horizon = plant_node::duration_from_ns(10 * period_ns);
+  const double dt = 10 * period_s / static_cast<double>(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const double t1 = k + 1 == n ? 10 * period_s + 1e-6 : static_cast<double>(k + 1) * dt;
+    reply.enclosure.push_back({{t, t1}, {{0, 0.1}, {0, 0.1}, {-0.1, 0.1}}});
+  }
+  auto pose = p.create_reader<msg::StateEnclosure>(
+      "/vtt/pose", qos.at("pose"), [&](const msg::StateEnclosure& m, const dds::SampleInfo&) {
+        // Only this reader's callbacks touch `reply`, and they never overlap (events.hpp).
+        reply.header.stamp = plant_node::time_from_ns(plant_node::wall_clock_ns());
+        reply.seq = m.seq;
+        reply.start = plant_node::time_from_ns(plant_node::to_ns(m.header.stamp) + period_ns);
+        command.write(reply);
+      });
+  std::printf("echo ready: %zu enclosure steps\n", n);
+  std::fflush(stdout);
+  while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return 0;
+}
+
+}  // namespace vtt::bench

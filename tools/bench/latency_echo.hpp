@@ -1,0 +1,18 @@
+#pragma once
+// The ping-pong peer of vtt_bench_latency (a second process, `vtt_bench_latency --echo`): for
+// every pose enclosure on /vtt/pose it writes, from the reader's callback, a Command on /vtt/cmd
+// of the tracker's size (the same number of enclosure steps) with start = pose stamp + period,
+// which is what the plant peer matches. The transport round trip without the tracker.
+#include <atomic>
+#include <cstddef>
+#include <string>
+
+#include "dds/transport/participant_options.hpp"
+
+namespace vtt::bench {
+
+/// Runs until `stop`; 0 on a clean stop. Throws std::runtime_error when DDS refuses.
+int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_file,
+             double period_s, std::size_t steps, const std::atomic<bool>& stop);
+
+}  // namespace vtt::bench
