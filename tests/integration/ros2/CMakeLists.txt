@@ -35,8 +35,9 @@ if(TARGET vtt_ros AND TARGET vtt_bag AND TARGET vtt_dds_probe_test_support)
   endif()
 endif()
 
-# The real node processes (built by the planner/plant work) under vtt_ros.
-if(TARGET vtt_ros AND TARGET vtt_planner AND TARGET vtt_plant_exe AND TARGET vtt_dds_probe_test_support)
+# The real node processes (planner, tracker, plant) under vtt_ros.
+if(TARGET vtt_ros AND TARGET vtt_planner AND TARGET vtt_tracker AND TARGET vtt_plant_exe
+   AND TARGET vtt_dds_probe_test_support)
   vtt_add_test(ros2_nodes_test
     SOURCES ros2_nodes_test.cpp ros2_test_support.cpp
     LIBS vtt_dds_probe_test_support vtt::ros2 yaml-cpp
@@ -44,6 +45,6 @@ if(TARGET vtt_ros AND TARGET vtt_planner AND TARGET vtt_plant_exe AND TARGET vtt
     TIMEOUT 600)
   target_compile_definitions(ros2_nodes_test PRIVATE
     VTT_ROS="$<TARGET_FILE:vtt_ros>" VTT_PLANNER_EXE="$<TARGET_FILE:vtt_planner>"
-    VTT_PLANT_EXE="$<TARGET_FILE:vtt_plant_exe>")
-  add_dependencies(ros2_nodes_test vtt_ros vtt_planner vtt_plant_exe)
+    VTT_TRACKER_EXE="$<TARGET_FILE:vtt_tracker>" VTT_PLANT_EXE="$<TARGET_FILE:vtt_plant_exe>")
+  add_dependencies(ros2_nodes_test vtt_ros vtt_planner vtt_tracker vtt_plant_exe)
 endif()

@@ -1,32 +1,70 @@
-// The real vtt processes as ROS 2 tools would see them, on mixed vendors: the planner (Fast DDS)
-// and the plant (Cyclone DDS), plus the tracker when it is built. Checked with vtt_ros: the topic
-// names and types ROS 2 would list, the type hashes and QoS of their endpoints, that each topic
-// echoes as a well-formed message, and the nodes with their publishers and subscribers.
+// The real vtt processes as ROS 2 tools would see them, on mixed vendors: the planner (Fast DDS),
+// the tracker and the plant (Cyclone DDS), closing the loop. Checked with vtt_ros: the topic
+// names and types ROS 2 would list, the type hashes and QoS of their endpoints and the node each
+// belongs to, that each topic echoes as a well-formed message, and the nodes with exactly their
+// publishers and subscribers. A second suite starts nodes renamed and in a namespace
+// (-r __node:= / -r __ns:=) and checks that the graph shows them there.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "../plant/domain_lease.hpp"
 #include "ros2/type_hash.hpp"
 #include "ros2_test_support.hpp"
 
 namespace vtt::test {
 namespace {
 
-constexpr int kDomain = 225;  // above the 100..199 other integration tests use
+// Domains of the ros2 area, leased (domain_lease.hpp) so that a second build tree running these
+// tests at the same time never shares one; each suite has its own range, so the second never
+// meets what the first left on the wire.
+constexpr int kNodesDomain = 191;      // 191-192
+constexpr int kNamespaceDomain = 193;  // 193-195
 const std::string kSource = VTT_SOURCE_DIR;
 
-// What each process publishes (P) and subscribes to (S), ROS name -> type.
+// What each process publishes and subscribes to, ROS name -> type.
 struct Endpoints {
-  std::string node;
+  std::string node;  ///< fully qualified
   std::map<std::string, std::string> publishes;
   std::map<std::string, std::string> subscribes;
 };
+
+const std::map<std::string, std::string>& plant_publishes() {
+  static const std::map<std::string, std::string> kTopics = {
+      {"/vtt/pose", "vtt_msgs/msg/StateEnclosure"},
+      {"/vtt/pose_midpoint", "geometry_msgs/msg/PoseStamped"},
+      {"/vtt/debug/ground_truth", "vtt_msgs/msg/StateStamped"},
+      {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}};
+  return kTopics;
+}
+// The plant checks every command against the tube itself, so it subscribes to it too.
+const std::map<std::string, std::string>& plant_subscribes() {
+  static const std::map<std::string, std::string> kTopics = {{"/vtt/cmd", "vtt_msgs/msg/Command"},
+                                                             {"/vtt/tube", "vtt_msgs/msg/Tube"}};
+  return kTopics;
+}
+const std::map<std::string, std::string>& tracker_publishes() {
+  static const std::map<std::string, std::string> kTopics = {
+      {"/vtt/cmd", "vtt_msgs/msg/Command"},
+      {"/vtt/tracker/markers", "visualization_msgs/msg/MarkerArray"},
+      {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}};
+  return kTopics;
+}
+const std::map<std::string, std::string>& tracker_subscribes() {
+  static const std::map<std::string, std::string> kTopics = {
+      {"/vtt/tube", "vtt_msgs/msg/Tube"}, {"/vtt/pose", "vtt_msgs/msg/StateEnclosure"}};
+  return kTopics;
+}
+
 const std::vector<Endpoints>& expected_nodes() {
   static const std::vector<Endpoints> kNodes = {
       {"/planner",
@@ -34,51 +72,128 @@ const std::vector<Endpoints>& expected_nodes() {
         {"/vtt/planner/markers", "visualization_msgs/msg/MarkerArray"},
         {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}},
        {}},
-      {"/plant",
-       {{"/vtt/pose", "vtt_msgs/msg/StateEnclosure"},
-        {"/vtt/pose_midpoint", "geometry_msgs/msg/PoseStamped"},
-        {"/vtt/debug/ground_truth", "vtt_msgs/msg/StateStamped"},
-        {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}},
-       {{"/vtt/cmd", "vtt_msgs/msg/Command"}}},
+      {"/tracker", tracker_publishes(), tracker_subscribes()},
+      {"/plant", plant_publishes(), plant_subscribes()},
   };
   return kNodes;
 }
 
+std::vector<std::string> sorted_names(const std::vector<Endpoints>& nodes) {
+  std::vector<std::string> names;
+  names.reserve(nodes.size());
+  for (const auto& n : nodes) names.push_back(n.node);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::unique_ptr<ProbeProcess> start_node(const std::string& exe, const std::string& vendor,
-                                         const std::string& params,
-                                         const std::vector<std::string>& extra) {
-  auto args = dds_args(vendor, kDomain);
+                                         int domain, const std::vector<std::string>& extra,
+                                         const std::vector<std::string>& ros_args) {
+  auto args = dds_args(vendor, domain);
   args.insert(args.end(), extra.begin(), extra.end());
-  args.insert(args.end(), {"--ros-args", "--params-file", kSource + "/config/" + params});
+  args.emplace_back("--ros-args");
+  args.insert(args.end(), ros_args.begin(), ros_args.end());
   return std::make_unique<ProbeProcess>(exe, args);
+}
+
+/// SIGINT, as ros2 launch stops a node: it leaves the graph cleanly (deleted participant),
+/// not by lease expiry as after SIGKILL.
+void stop(std::unique_ptr<ProbeProcess>& p) {
+  if (!p) return;
+  p->interrupt();
+  p->wait_exit(std::chrono::seconds(10));
+  p.reset();
+}
+
+std::vector<std::string> params_file(const std::string& name) {
+  return {"--params-file", kSource + "/config/" + name};
+}
+
+/// vtt_ros with `args` on `domain` (Cyclone, 5 s of discovery); expects exit status 0.
+std::vector<std::string> ros(int domain, const std::vector<std::string>& args) {
+  auto all = dds_args("cyclonedds", domain);
+  all.insert(all.end(), {"--spin-time", "5"});
+  all.insert(all.end(), args.begin(), args.end());
+  int status = 0;
+  auto lines = run(VTT_ROS, all, status, std::chrono::seconds(120));
+  EXPECT_EQ(status, 0) << "vtt_ros " << ::testing::PrintToString(args);
+  return lines;
+}
+
+/// `node list` once it shows every name of `want` (the processes may still be starting), or the
+/// last list after `patience`: the caller compares it with `want`, so a missing node fails.
+std::vector<std::string> node_list(int domain, const std::vector<std::string>& want,
+                                   std::chrono::seconds patience) {
+  const auto end = std::chrono::steady_clock::now() + patience;
+  std::vector<std::string> nodes;
+  for (;;) {
+    nodes = ros(domain, {"node", "list"});
+    const bool all = std::all_of(want.begin(), want.end(), [&](const std::string& w) {
+      return std::find(nodes.begin(), nodes.end(), w) != nodes.end();
+    });
+    if (all || std::chrono::steady_clock::now() > end) return nodes;
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+}
+
+/// A line of `node info`: "    /topic: pkg/msg/Type".
+std::string endpoint_line(const std::string& topic, const std::string& type) {
+  std::string line = "    ";
+  line += topic;
+  line += ": ";
+  line += type;
+  return line;
+}
+
+/// `node info` shows exactly the node's subscribers and publishers (ros2cli lists them sorted
+/// by topic, then the service sections; vtt has no services).
+void expect_node_info(int domain, const Endpoints& n) {
+  const auto info = ros(domain, {"node", "info", n.node});
+  std::vector<std::string> want = {n.node, "  Subscribers:"};
+  for (const auto& [topic, type] : n.subscribes) want.push_back(endpoint_line(topic, type));
+  want.emplace_back("  Publishers:");
+  for (const auto& [topic, type] : n.publishes) want.push_back(endpoint_line(topic, type));
+  want.emplace_back("  Service Servers:");
+  ASSERT_GE(info.size(), want.size()) << n.node << ": " << ::testing::PrintToString(info);
+  EXPECT_EQ(std::vector<std::string>(info.begin(), info.begin() + static_cast<long>(want.size())),
+            want)
+      << n.node;
+}
+
+long count_of(const std::vector<std::string>& lines, const std::string& line) {
+  return std::count(lines.begin(), lines.end(), line);
 }
 
 class Ros2NodesTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    lease_ = std::make_unique<testing::DomainLease>(kNodesDomain, 2);
+    const int d = lease_->domain();
     tube_file_ = (std::filesystem::temp_directory_path() /
                   ("vtt_ros2_nodes_tube_" + std::to_string(::getpid()) + ".yaml"))
                      .string();
-    planner_ = start_node(VTT_PLANNER_EXE, "fastdds", "planner.yaml", {"--save-tube", tube_file_});
-    plant_ = start_node(VTT_PLANT_EXE, "cyclonedds", "plant.yaml", {});
+    planner_ = start_node(VTT_PLANNER_EXE, "fastdds", d, {"--save-tube", tube_file_},
+                          params_file("planner.yaml"));
+    tracker_ = start_node(VTT_TRACKER_EXE, "cyclonedds", d, {}, params_file("tracker.yaml"));
+    // The tracker drives the robot to the goal; the plant must stay on the graph after it.
+    auto plant_args = params_file("plant.yaml");
+    plant_args.insert(plant_args.end(), {"-p", "linger_s:=600.0", "-p", "max_run_time_s:=600.0"});
+    plant_ = start_node(VTT_PLANT_EXE, "cyclonedds", d, {}, plant_args);
     // The planner's tube is transient local: waiting for it to be echoed is waiting for the plan.
   }
   static void TearDownTestSuite() {
-    planner_.reset();
-    plant_.reset();
+    stop(planner_);
+    stop(tracker_);
+    stop(plant_);
+    lease_.reset();
     std::filesystem::remove(tube_file_);
   }
-  static std::vector<std::string> ros(std::vector<std::string> args) {
-    auto all = dds_args("cyclonedds", kDomain);
-    all.insert(all.end(), {"--spin-time", "5"});
-    all.insert(all.end(), args.begin(), args.end());
-    int status = 0;
-    auto lines = run(VTT_ROS, all, status, std::chrono::seconds(120));
-    EXPECT_EQ(status, 0) << "vtt_ros " << ::testing::PrintToString(args);
-    return lines;
-  }
+  static int domain() { return lease_->domain(); }
+
+  static inline std::unique_ptr<testing::DomainLease> lease_;
   static inline std::string tube_file_;
   static inline std::unique_ptr<ProbeProcess> planner_;
+  static inline std::unique_ptr<ProbeProcess> tracker_;
   static inline std::unique_ptr<ProbeProcess> plant_;
 };
 
@@ -96,14 +211,19 @@ void expect_intervals_ordered(const YAML::Node& n, const std::string& path) {
   }
 }
 
+/// One message of `topic`, parsed (the test fails without one within `timeout_s`).
+YAML::Node echo_once(int domain, const std::string& topic, const std::string& timeout_s) {
+  const auto m =
+      echoed_messages(ros(domain, {"topic", "echo", topic, "--once", "--timeout", timeout_s}));
+  EXPECT_EQ(m.size(), 1U) << "nothing echoed on " << topic;
+  return m.empty() ? YAML::Node() : YAML::Load(m[0]);
+}
+
 TEST_F(Ros2NodesTest, TopicsTypesHashesAndEcho) {
   // The tube first: it comes once the plan is solved.
-  const auto tube =
-      echoed_messages(ros({"topic", "echo", "/vtt/tube", "--once", "--timeout", "90"}));
-  ASSERT_EQ(tube.size(), 1U) << "no tube from the planner";
-  const YAML::Node t = YAML::Load(tube[0]);
+  const YAML::Node t = echo_once(domain(), "/vtt/tube", "90");
+  ASSERT_TRUE(t["boxes"].IsSequence()) << "no tube from the planner";
   EXPECT_EQ(t["header"]["frame_id"].as<std::string>(), "map");
-  ASSERT_TRUE(t["boxes"].IsSequence());
   EXPECT_GT(t["boxes"].size(), 0U);
   expect_intervals_ordered(t, "tube");
   // Same number of boxes as the tube the planner saved: the whole message came through.
@@ -111,67 +231,92 @@ TEST_F(Ros2NodesTest, TopicsTypesHashesAndEcho) {
   ASSERT_TRUE(saved["boxes"]) << tube_file_;
   EXPECT_EQ(t["boxes"].size(), saved["boxes"].size());
 
-  const auto listed = ros({"topic", "list", "-t"});
+  const auto listed = ros(domain(), {"topic", "list", "-t"});
   for (const auto& n : expected_nodes()) {
     for (const auto* side : {&n.publishes, &n.subscribes}) {
       for (const auto& [topic, type] : *side) {
-        EXPECT_NE(std::find(listed.begin(), listed.end(), topic + " [" + type + "]"), listed.end())
-            << topic << " [" << type << "] missing from: " << ::testing::PrintToString(listed);
+        std::string line = topic;  // "/topic [pkg/msg/Type]", as `topic list -t` prints it
+        line.append(" [").append(type).append("]");
+        EXPECT_EQ(count_of(listed, line), 1) << line << " in: " << ::testing::PrintToString(listed);
       }
     }
   }
-  for (const auto& [topic, type, durability] :
-       std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"/vtt/tube", "vtt_msgs/msg/Tube", "TRANSIENT_LOCAL"},
-           {"/vtt/planner/markers", "visualization_msgs/msg/MarkerArray", "TRANSIENT_LOCAL"},
-           {"/vtt/pose", "vtt_msgs/msg/StateEnclosure", "VOLATILE"}}) {
-    const auto info = ros({"topic", "info", "-v", topic});
-    auto has = [&](const std::string& l) {
-      return std::find(info.begin(), info.end(), l) != info.end();
-    };
-    EXPECT_TRUE(has("Type: " + type)) << topic << ": " << ::testing::PrintToString(info);
-    EXPECT_TRUE(has("Topic type hash: " + ros2::type_hash(type))) << topic;
-    EXPECT_TRUE(has("  Reliability: RELIABLE")) << topic;
-    EXPECT_TRUE(has("  Durability: " + durability)) << topic;
+  // Type, hash, QoS, and which nodes' endpoints: the publisher and subscribers of each link.
+  struct Link {
+    std::string topic, type, durability, writer;
+    std::vector<std::string> readers;
+  };
+  for (const Link& l : std::vector<Link>{
+           {"/vtt/tube", "vtt_msgs/msg/Tube", "TRANSIENT_LOCAL", "planner", {"tracker", "plant"}},
+           {"/vtt/pose", "vtt_msgs/msg/StateEnclosure", "VOLATILE", "plant", {"tracker"}},
+           {"/vtt/cmd", "vtt_msgs/msg/Command", "VOLATILE", "tracker", {"plant"}}}) {
+    const auto info = ros(domain(), {"topic", "info", "-v", l.topic});
+    const std::string text = ::testing::PrintToString(info);
+    const long endpoints = 1 + static_cast<long>(l.readers.size());
+    EXPECT_EQ(count_of(info, "Type: " + l.type), 1) << l.topic << ": " << text;
+    EXPECT_EQ(count_of(info, "Topic type hash: " + ros2::type_hash(l.type)), endpoints) << text;
+    EXPECT_EQ(count_of(info, "Publisher count: 1"), 1) << text;
+    EXPECT_EQ(count_of(info, "Subscription count: " + std::to_string(l.readers.size())), 1) << text;
+    EXPECT_EQ(count_of(info, "Node name: " + l.writer), 1) << text;
+    for (const auto& r : l.readers) EXPECT_EQ(count_of(info, "Node name: " + r), 1) << text;
+    EXPECT_EQ(count_of(info, "Node namespace: /"), endpoints) << text;
+    EXPECT_EQ(count_of(info, "  Reliability: RELIABLE"), endpoints) << text;
+    EXPECT_EQ(count_of(info, "  Durability: " + l.durability), endpoints) << text;
   }
-  const auto cmd = ros({"topic", "info", "-v", "/vtt/cmd"});
-  EXPECT_NE(std::find(cmd.begin(), cmd.end(), "Endpoint type: SUBSCRIPTION"), cmd.end());
-  EXPECT_NE(std::find(cmd.begin(), cmd.end(),
-                      "Topic type hash: " + ros2::type_hash("vtt_msgs/msg/Command")),
-            cmd.end());
+  const auto markers = ros(domain(), {"topic", "info", "-v", "/vtt/planner/markers"});
+  EXPECT_EQ(count_of(markers, "  Durability: TRANSIENT_LOCAL"), 1)
+      << ::testing::PrintToString(markers);
 
-  const auto pose =
-      echoed_messages(ros({"topic", "echo", "/vtt/pose", "--once", "--timeout", "30"}));
-  ASSERT_EQ(pose.size(), 1U);
-  const YAML::Node p = YAML::Load(pose[0]);
-  EXPECT_EQ(p["header"]["frame_id"].as<std::string>(), "map");
+  const YAML::Node p = echo_once(domain(), "/vtt/pose", "30");
+  EXPECT_EQ(p["header"]["frame_id"].as<std::string>(""), "map");
   expect_intervals_ordered(p, "pose");
-  const auto markers =
-      echoed_messages(ros({"topic", "echo", "/vtt/planner/markers", "--once", "--timeout", "30"}));
-  ASSERT_EQ(markers.size(), 1U);
-  EXPECT_GT(YAML::Load(markers[0])["markers"].size(), 2U);
+  // A command: the tracker got the tube (Fast DDS -> Cyclone) and the poses.
+  const YAML::Node c = echo_once(domain(), "/vtt/cmd", "60");
+  EXPECT_EQ(c["header"]["frame_id"].as<std::string>(""), "map");
+  expect_intervals_ordered(c, "cmd");
+  const YAML::Node m = echo_once(domain(), "/vtt/planner/markers", "30");
+  EXPECT_GT(m["markers"].size(), 2U);
+  const YAML::Node tm = echo_once(domain(), "/vtt/tracker/markers", "30");
+  EXPECT_GT(tm["markers"].size(), 0U);
 }
 
 TEST_F(Ros2NodesTest, NodesWithTheirPublishersAndSubscribers) {
-  const auto nodes = ros({"node", "list"});
-  if (nodes.empty()) {
-    GTEST_SKIP() << "the node processes publish no ros_discovery_info yet (they do once each node "
-                    "owns a vtt::ros2::NodeGraph and registers its endpoints)";
+  const std::vector<std::string> names = sorted_names(expected_nodes());
+  EXPECT_EQ(node_list(domain(), names, std::chrono::seconds(60)), names);
+  for (const auto& n : expected_nodes()) expect_node_info(domain(), n);
+}
+
+// Nodes started as ros2 launch starts them, with a namespace (and one renamed): the graph shows
+// them there. Their topic names are absolute ("/vtt/pose", components/*/..._topics.hpp), so a
+// namespace moves the node, not its topics; a remap (-r /vtt/pose:=...) moves a topic.
+TEST(Ros2NodesNamespaceTest, NodesAppearInTheirNamespace) {
+  const testing::DomainLease lease(kNamespaceDomain, 3);
+  const int d = lease.domain();
+  // config/*.yaml hold parameters for /plant and /tracker only: name what the nodes need.
+  const std::vector<std::string> params = {
+      "-p", "scenario_file:=" + kSource + "/config/scenarios/reference.yaml",  //
+      "-p", "qos_file:=" + kSource + "/config/qos/vtt.yaml"};
+  auto plant_args = params;
+  plant_args.insert(plant_args.end(), {"-r", "__ns:=/robot1"});
+  auto tracker_args = params;
+  tracker_args.insert(tracker_args.end(), {"-r", "__ns:=/robot1", "-r", "__node:=tracker_a"});
+  auto plant = start_node(VTT_PLANT_EXE, "cyclonedds", d, {}, plant_args);
+  auto tracker = start_node(VTT_TRACKER_EXE, "fastdds", d, {}, tracker_args);
+
+  const std::vector<Endpoints> want = {
+      {"/robot1/plant", plant_publishes(), plant_subscribes()},
+      {"/robot1/tracker_a", tracker_publishes(), tracker_subscribes()}};
+  const std::vector<std::string> names = sorted_names(want);
+  EXPECT_EQ(node_list(d, names, std::chrono::seconds(60)), names);
+  for (const auto& n : want) expect_node_info(d, n);
+  const auto info = ros(d, {"topic", "info", "-v", "/vtt/pose"});
+  EXPECT_EQ(count_of(info, "Node namespace: /robot1"), 2) << ::testing::PrintToString(info);
+  EXPECT_EQ(count_of(info, "Node name: tracker_a"), 1) << ::testing::PrintToString(info);
+  for (const auto& topic : ros(d, {"topic", "list"})) {
+    EXPECT_FALSE(topic.starts_with("/robot1/")) << topic << ": absolute names stay absolute";
   }
-  std::vector<std::string> names;
-  for (const auto& n : expected_nodes()) names.push_back(n.node);
-  std::sort(names.begin(), names.end());
-  EXPECT_EQ(nodes, names);
-  for (const auto& n : expected_nodes()) {
-    const auto info = ros({"node", "info", n.node});
-    std::vector<std::string> want = {n.node, "  Subscribers:"};
-    for (const auto& [topic, type] : n.subscribes) want.push_back("    " + topic + ": " + type);
-    want.emplace_back("  Publishers:");
-    for (const auto& [topic, type] : n.publishes) want.push_back("    " + topic + ": " + type);
-    ASSERT_GE(info.size(), want.size());
-    EXPECT_EQ(std::vector<std::string>(info.begin(), info.begin() + static_cast<long>(want.size())),
-              want);
-  }
+  stop(tracker);
+  stop(plant);
 }
 
 }  // namespace
