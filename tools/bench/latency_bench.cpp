@@ -30,9 +30,12 @@ using std::chrono::seconds;
 std::atomic<bool> g_stop{false};  // lock-free: async-signal-safe
 extern "C" void request_stop(int /*signal*/) { g_stop.store(true); }
 
-constexpr double kPeriodS = 0.01;        // control period and pose period
-constexpr double kMaxRobotSpeed = 0.7;   // max_reference_speed 0.6 m/s + disturbance
-constexpr double kTargetSlackUs = 50.0;  // issue 7: tracker compute + 50 us over ping-pong
+constexpr double kPeriodS = 0.01;       // control period and pose period
+constexpr double kMaxRobotSpeed = 0.7;  // max_reference_speed 0.6 m/s + disturbance
+constexpr double kTargetSlackUs = 50.0;
+// Enclosure steps of the tracker's commands with config/tracker.yaml (horizon 0.1 s in 0.02 s
+// integration steps): sizes ddsperf's samples, which run before the mixes measure the real size.
+constexpr std::size_t kExpectedSteps = 5;  // issue 7: tracker compute + 50 us over ping-pong
 
 std::optional<double> quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nullopt;
@@ -176,9 +179,10 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
 
 void measure_pingpong(const LatencyOptions& o, MixResult& r) {
   const std::size_t steps = std::max<std::size_t>(r.tracker.enclosure_steps, 1);
-  ChildProcess echo({self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain",
-                     std::to_string(o.domain), "--steps", std::to_string(steps)},
-                    {"VTT_BENCH_SOURCE_DIR=" + o.source_dir}, temp_log_path(r.mix.name + ".echo"));
+  ChildProcess echo(
+      {self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain", std::to_string(o.domain),
+       "--steps", std::to_string(steps), "--source-dir", o.source_dir},
+      {}, temp_log_path(r.mix.name + ".echo"));
   PlantPeer peer(peer_settings(o, r.mix.plant, false));
   if (!peer.wait_for_answer(60)) {
     r.error = "no answer from the echo within 60 s; its log " + echo.log_path() + ":\n" +
@@ -223,15 +227,15 @@ Verdict verdict(const MixResult& r) {
   return v;
 }
 
-std::string json_line(const LatencyOptions& o, const MixResult& r, const DdsperfResult& perf) {
+std::string json_line(const LatencyOptions& o, const MixResult& r) {
   const Verdict v = verdict(r);
   const PeerResult& t = r.tracker;
   std::ostringstream s;
   s << "{\"mix\":\"" << r.mix.name << "\",\"samples\":" << t.latency_us.size()
     << ",\"median_us\":" << json_number(v.median) << ",\"p99_us\":" << json_number(v.p99)
     << ",\"pingpong_median_us\":" << json_number(v.pp_median)
-    << ",\"ddsperf_median_us\":" << json_number(perf.median_us)
-    << ",\"deadline_misses\":" << v.misses << ",\"pingpong_p99_us\":" << json_number(v.pp_p99)
+    << ",\"ddsperf_median_us\":" << json_number(o.ddsperf_us) << ",\"deadline_misses\":" << v.misses
+    << ",\"pingpong_p99_us\":" << json_number(v.pp_p99)
     << ",\"pingpong_samples\":" << r.pingpong.latency_us.size()
     << ",\"pingpong_deadline_misses\":" << r.pingpong.misses
     << ",\"tracker_cycle_median_us\":" << json_number(v.cycle_median)
@@ -243,8 +247,8 @@ std::string json_line(const LatencyOptions& o, const MixResult& r, const Ddsperf
     << ",\"refused_by_plant\":" << t.refused_by_plant
     << ",\"plant_late_wakeups\":" << t.late_wakeups
     << ",\"command_bytes\":" << command_bytes(t.enclosure_steps)
-    << ",\"distance_m\":" << json_number(t.distance_m) << ",\"duration_s\":" << o.duration_s
-    << ",\"load\":" << (o.load ? "true" : "false")
+    << ",\"ddsperf_bytes\":" << o.ddsperf_bytes << ",\"distance_m\":" << json_number(t.distance_m)
+    << ",\"duration_s\":" << o.duration_s << ",\"load\":" << (o.load ? "true" : "false")
     << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
     << ",\"tracker_rss_growth_kb\":" << (r.tracker_rss_last_kb - r.tracker_rss_first_kb)
     << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
@@ -254,14 +258,14 @@ std::string json_line(const LatencyOptions& o, const MixResult& r, const Ddsperf
   return s.str();
 }
 
-void print_human(const MixResult& r, const DdsperfResult& perf) {
+void print_human(const LatencyOptions& o, const MixResult& r) {
   const Verdict v = verdict(r);
   std::printf(
       "%-16s samples %5zu  median %7s us  p99 %7s us | ping-pong median %6s p99 %6s us | "
       "ddsperf %6s us | tracker cycle median %6s us | added %6s us | misses %llu | %s\n",
       r.mix.name.c_str(), r.tracker.latency_us.size(), json_number(v.median).c_str(),
       json_number(v.p99).c_str(), json_number(v.pp_median).c_str(), json_number(v.pp_p99).c_str(),
-      json_number(perf.median_us).c_str(), json_number(v.cycle_median).c_str(),
+      json_number(o.ddsperf_us).c_str(), json_number(v.cycle_median).c_str(),
       json_number(v.added).c_str(), static_cast<unsigned long long>(v.misses),
       v.met ? "target met" : "target NOT met");
   std::printf("%-16s RSS peak kB: tracker %ld (growth %ld), echo %ld, bench %ld\n", "",
@@ -269,38 +273,78 @@ void print_human(const MixResult& r, const DdsperfResult& perf) {
               r.bench_hwm_kb);
 }
 
-int run_bench(LatencyOptions o) {
+/// One mix in this process (the orchestrator's child): the plant peer's participants are the
+/// only ones of this process, so its peak RSS is the mix's own.
+int run_single_mix(LatencyOptions o) {
   o.scenario_file = write_bench_scenario(o);
+  const MixResult r = run_mix(o, o.mixes.at(0));
+  if (!r.ok) std::cerr << "  " << r.mix.name << ": " << r.error << "\n";
+  if (o.json) {
+    std::cout << json_line(o, r) << std::endl;
+  } else {
+    print_human(o, r);
+  }
+  return r.ok ? 0 : 1;
+}
+
+std::vector<std::string> single_mix_argv(const LatencyOptions& o, const VendorMix& mix,
+                                         const DdsperfResult& perf, std::size_t bytes) {
+  std::vector<std::string> a = {
+      self_exe(),
+      "--single-mix",
+      "--mix",
+      mix.name,
+      "--duration-s",
+      std::to_string(o.duration_s),
+      "--warmup-s",
+      std::to_string(o.warmup_s),
+      "--pingpong-s",
+      std::to_string(o.pingpong_s),
+      "--domain",
+      std::to_string(o.domain),
+      "--tracker",
+      o.tracker,
+      "--source-dir",
+      o.source_dir,
+      "--ddsperf-result",
+      (perf.median_us ? std::to_string(*perf.median_us) : "-") + "/" + std::to_string(bytes)};
+  if (o.json) a.emplace_back("--json");
+  if (o.load) a.emplace_back("--load");  // in the child: only reported, the load runs here
+  return a;
+}
+
+/// Starts the load, runs ddsperf, then every mix in a process of its own (a third Fast DDS
+/// participant created in one process grew it by ~500 MB, which would pollute the peak RSS of
+/// the later mixes), and copies each mix's output to stdout.
+int run_bench(const LatencyOptions& o) {
   std::optional<ChildProcess> load;
   if (o.load) {
     load.emplace(std::vector<std::string>{self_exe(), "--busy"}, std::vector<std::string>{},
                  temp_log_path("load"));
     std::cerr << "load: busy-loop process " << load->pid() << "\n";
   }
-  std::vector<MixResult> results;
-  for (const VendorMix& mix : o.mixes) {
-    if (g_stop.load()) break;
-    results.push_back(run_mix(o, mix));
-    if (!results.back().ok) std::cerr << "  " << mix.name << ": " << results.back().error << "\n";
-  }
   DdsperfResult perf;
-  if (o.ddsperf_s > 0 && !g_stop.load()) {
-    const std::size_t steps = results.empty() ? 1 : results.front().tracker.enclosure_steps;
-    std::cerr << "ddsperf ping/pong, " << command_bytes(steps) << " bytes at 100 Hz\n";
-    perf = run_ddsperf(o.domain, command_bytes(steps), 1.0 / kPeriodS, o.ddsperf_s,
+  const std::size_t bytes = command_bytes(kExpectedSteps);
+  if (o.ddsperf_s > 0) {
+    std::cerr << "ddsperf ping/pong, " << bytes << " bytes at 100 Hz, " << o.ddsperf_s << " s\n";
+    perf = run_ddsperf(o.domain, bytes, 1.0 / kPeriodS, o.ddsperf_s,
                        o.source_dir + "/config/dds/loopback.cyclonedds.xml");
     if (!perf.median_us) std::cerr << "  ddsperf: " << perf.note << "\n";
   }
-  if (load) load->stop(seconds(2));
-  bool all_ok = !results.empty();
-  for (const MixResult& r : results) {
-    all_ok = all_ok && r.ok;
-    if (o.json) {
-      std::cout << json_line(o, r, perf) << std::endl;
-    } else {
-      print_human(r, perf);
-    }
+  bool all_ok = true;
+  for (const VendorMix& mix : o.mixes) {
+    if (g_stop.load()) break;
+    ChildProcess child(single_mix_argv(o, mix, perf, bytes), std::vector<std::string>{},
+                       temp_log_path(mix.name + ".result"), true);
+    const auto status = child.wait_exit(std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::duration<double>(o.warmup_s + o.duration_s + o.pingpong_s + 300)));
+    if (!status) child.stop(seconds(5));
+    all_ok = all_ok && status && *status == 0;
+    std::ifstream in(child.log_path());
+    for (std::string line; std::getline(in, line);) std::cout << line << '\n';
+    std::cout.flush();
   }
+  if (load) load->stop(seconds(2));
   return all_ok ? 0 : 1;
 }
 
@@ -336,7 +380,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "vtt_bench_latency: %s (try --help)\n", e.what());
     return 2;
   }
-  options.source_dir = VTT_SOURCE_DIR;
+  if (options.source_dir.empty()) options.source_dir = VTT_SOURCE_DIR;
   if (options.tracker.empty()) options.tracker = VTT_TRACKER_EXE;
   try {
     switch (options.mode) {
@@ -346,6 +390,8 @@ int main(int argc, char** argv) {
         return run_busy();
       case Mode::kBench:
         return run_bench(options);
+      case Mode::kSingleMix:
+        return run_single_mix(options);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vtt_bench_latency: %s\n", e.what());

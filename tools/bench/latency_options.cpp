@@ -41,6 +41,8 @@ Options:
   --soak             the 5-minute run: --duration-s 300 --load
   --domain N         DDS domain of every process (default 189)
   --tracker PATH     vtt_tracker executable (default: the one built with this benchmark)
+  --source-dir DIR   read config/ (vendor XML, QoS, tracker.yaml, scenario) from DIR
+                     (default: the source tree this benchmark was built from)
   -h, --help         this text
 
 Progress goes to stderr; child process logs to /tmp/vtt_bench_latency.<pid>.*.log.
@@ -133,6 +135,16 @@ LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool&
       }
     } else if (a == "--tracker") {
       o.tracker = value();
+    } else if (a == "--source-dir") {
+      o.source_dir = value();
+    } else if (a == "--single-mix") {  // internal: one mix, in its own process
+      o.mode = Mode::kSingleMix;
+    } else if (a == "--ddsperf-result") {  // internal: "<median us>/<bytes>", median may be "-"
+      const std::string v = value();
+      const auto slash = v.find('/');
+      if (slash == std::string::npos) throw std::invalid_argument(a + ": bad value '" + v + "'");
+      if (v.substr(0, slash) != "-") o.ddsperf_us = std::stod(v.substr(0, slash));
+      o.ddsperf_bytes = std::stoul(v.substr(slash + 1));
     } else if (a == "--echo") {  // internal: the ping-pong peer
       o.mode = Mode::kEcho;
     } else if (a == "--busy") {  // internal: the load process

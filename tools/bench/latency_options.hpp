@@ -1,5 +1,7 @@
 #pragma once
 // Command line of vtt_bench_latency (see kLatencyUsage).
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +14,7 @@ struct VendorMix {
   std::string tracker;  ///< "fastdds" / "cyclonedds"
 };
 
-enum class Mode { kBench, kEcho, kBusy };
+enum class Mode { kBench, kSingleMix, kEcho, kBusy };
 
 struct LatencyOptions {
   Mode mode = Mode::kBench;
@@ -27,6 +29,9 @@ struct LatencyOptions {
   std::string tracker;        ///< vtt_tracker executable
   std::string source_dir;     ///< config/ is read from here
   std::string scenario_file;  ///< written by the bench: read by the tracker and the plant peer
+  // set by the orchestrator for its per-mix child (--single-mix)
+  std::optional<double> ddsperf_us;
+  std::size_t ddsperf_bytes = 0;
   // --echo mode
   std::string vendor;
   std::size_t steps = 1;

@@ -13,11 +13,12 @@ namespace vtt::bench {
 
 class ChildProcess {
  public:
-  /// Starts `argv[0]` (a path, or a name looked up in PATH) with `argv`, extra environment entries
-  /// "NAME=value" added to this process's environment, stdout and stderr appended to `log_path`.
-  /// Throws std::runtime_error naming the program when it cannot be started.
+  /// Starts `argv[0]` (a path, or a name looked up in PATH) with `argv`, extra environment
+  /// entries "NAME=value" added to this process's environment, stdout (and stderr unless
+  /// `share_stderr`) appended to `log_path`. Throws std::runtime_error naming the program when
+  /// it cannot be started.
   ChildProcess(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-               std::string log_path);
+               std::string log_path, bool share_stderr = false);
   /// Kills (SIGKILL) and reaps the process if it still runs.
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
