@@ -7,7 +7,11 @@
     scenario_file: scenarios/reference.yaml  # control and disturbance bounds
     qos_file: qos/vtt.yaml                   # profiles "tube", "pose", "command", "markers", "status"
     frame_id: map
-    pose_period_s: 0.02        # the plant's pose period: requested deadline on /vtt/pose
+    pose_period_s: 0.02        # the plant's pose period
+    # Requested deadline on /vtt/pose: twice the pose period. Equal to the period it was missed
+    # all the time (Fast DDS reports ~0.9 ms early; a pose 1 ms late is normal on a loaded
+    # machine). QoS rule: not shorter than the deadline the plant offers (its pose period).
+    pose_deadline_s: 0.04
     pose_timeout_s: 0.1        # no pose for this long: stop commanding (the plant brakes)
     min_lead_s: 0.002          # never start a command earlier than now + this
     status_period_s: 0.2

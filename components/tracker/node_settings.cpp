@@ -71,6 +71,7 @@ NodeSettings node_settings_from(const config::ParameterSet& p) {
                  "qos_file",
                  "frame_id",
                  "pose_period_s",
+                 "pose_deadline_s",
                  "pose_timeout_s",
                  "min_lead_s",
                  "status_period_s",
@@ -94,6 +95,13 @@ NodeSettings node_settings_from(const config::ParameterSet& p) {
   s.qos_file = path_parameter(p, "qos_file");
   s.frame_id = p.optional<std::string>("frame_id", s.frame_id);
   s.pose_period_s = positive_or(p, "pose_period_s", s.pose_period_s);
+  s.pose_deadline_s = positive_or(p, "pose_deadline_s", 2.0 * s.pose_period_s);
+  if (p.has("pose_deadline_s") && s.pose_deadline_s < s.pose_period_s) {
+    p.fail(*p.find("pose_deadline_s"), "must be >= pose_period_s (" +
+                                           std::to_string(s.pose_period_s) +
+                                           ": a shorter deadline is missed on every pose), got " +
+                                           std::to_string(s.pose_deadline_s));
+  }
   s.pose_timeout_s = positive_or(p, "pose_timeout_s", s.pose_timeout_s);
   s.min_lead_s = positive_or(p, "min_lead_s", s.min_lead_s);
   s.status_period_s = positive_or(p, "status_period_s", s.status_period_s);
@@ -117,7 +125,8 @@ std::string tracker_parameters_help() {
   scenario_file          path (required): control and disturbance bounds
   qos_file               path (required): QoS profiles (config/qos/vtt.yaml)
   frame_id               frame of the markers (map)
-  pose_period_s          the plant's pose period = requested deadline on /vtt/pose (0.02)
+  pose_period_s          the plant's pose period (0.02)
+  pose_deadline_s        requested deadline on /vtt/pose, >= pose_period_s (2 x pose_period_s)
   pose_timeout_s         no pose for this long: stop commanding and say so (0.1)
   min_lead_s             a command never starts earlier than now + this (0.002)
   status_period_s        /diagnostics period (0.2)

@@ -14,7 +14,10 @@ struct NodeSettings {
   std::string scenario_file;  ///< bounds of the controls and disturbances
   std::string qos_file;
   std::string frame_id = "map";
-  double pose_period_s = 0.02;  ///< requested deadline on /vtt/pose
+  double pose_period_s = 0.02;  ///< the plant's pose period [s]
+  /// Requested deadline on /vtt/pose [s], >= pose_period_s (default: twice it), so that a pose
+  /// a little late (or a vendor that reports ~1 ms early, as Fast DDS does) is not a miss.
+  double pose_deadline_s = 0.04;
   double pose_timeout_s = 0.1;  ///< no pose for this long: stop commanding (and say so)
   /// A command must reach the plant before its start: never start earlier than now + this [s].
   double min_lead_s = 0.002;

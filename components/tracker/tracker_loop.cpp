@@ -42,6 +42,8 @@ std::string TrackerLoop::on_tube(const msg::Tube& m) {
   }
   if (!tracker_) {
     tracker_.emplace(settings_.tracker, std::move(tube), goal);
+    goal_ = goal;
+    located_ = false;
     plan_id_ = m.plan_id;
     state_ = "tube received, waiting for a pose";
     return "tube " + std::to_string(m.plan_id) + ": " + std::to_string(m.boxes.size()) + " boxes";
@@ -59,17 +61,49 @@ std::string TrackerLoop::on_tube(const msg::Tube& m) {
            "): " + *refusal;
   }
   plan_id_ = m.plan_id;
+  goal_ = goal;
+  located_ = true;  // replace_tube searched the whole new tube
   return "switched to tube " + std::to_string(m.plan_id);
 }
 
 void TrackerLoop::on_pose(const msg::StateEnclosure& pose, std::int64_t now_ns) {
   pose_ = pose;
   pose_received_ns_ = now_ns;
+  deadline_missed_ = false;
+  deadline_warned_ = false;
+}
+
+void TrackerLoop::on_pose_deadline_missed() {
+  ++counters_.pose_deadline_misses;
+  // Before the first pose there is no stream that could have fallen silent.
+  if (pose_) deadline_missed_ = true;
+}
+
+void TrackerLoop::warn_deadline_missed(TickOutput& out) {
+  if (!deadline_missed_ || deadline_warned_) return;
+  deadline_warned_ = true;
+  out.warnings.push_back("pose deadline missed: no pose for more than " +
+                         std::to_string(settings_.pose_deadline_s) + " s (" +
+                         std::to_string(counters_.pose_deadline_misses) + " misses so far)");
+}
+
+void TrackerLoop::locate_first_pose(const StateBox& pose, TickOutput& out) {
+  located_ = true;
+  // replace_tube with the tracker's own tube: one search of the whole tube; the tracker is new,
+  // so nothing else it holds (spline, commands in force) is lost.
+  const auto refusal = tracker_->replace_tube(Tube(tracker_->tube()), goal_, pose);
+  if (refusal) {
+    out.warnings.push_back("first pose not located in the tube (" + *refusal +
+                           "): searching from its first box");
+  } else {
+    out.log.push_back("first pose located by a search of the whole tube");
+  }
 }
 
 TickOutput TrackerLoop::tick(std::int64_t now_ns) {
   TickOutput out;
   if (!tracker_ || !pose_) return out;
+  warn_deadline_missed(out);
   if (now_ns - pose_received_ns_ > plant_node::seconds_to_ns(settings_.pose_timeout_s)) {
     if (!timed_out_) {
       timed_out_ = true;
@@ -96,6 +130,7 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
     out.warnings.push_back(std::string("malformed pose ignored: ") + e.what());
     return out;
   }
+  if (!located_) locate_first_pose(pose, out);
   const auto c0 = std::chrono::steady_clock::now();
   const tracking::CycleReport r = tracker_->cycle(pose, seconds(t_p), seconds(t_s));
   counters_.last_cycle_us =

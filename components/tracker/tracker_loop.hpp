@@ -11,6 +11,13 @@
 ///
 /// A new tube (another plan_id) is accepted only if the newest pose lies inside one of its boxes;
 /// otherwise it is refused with the reason and the old one is kept.
+///
+/// A tracker started in the middle of a run (respawned after a crash) gets the tube (transient
+/// local) with the robot anywhere along it: the first pose is located by a search of the whole
+/// tube, not only near its first box, before the first cycle.
+///
+/// A missed pose deadline (DDS) is counted and said once per silence (a warning), until a pose
+/// arrives again.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -48,7 +55,8 @@ class TrackerLoop {
   std::string on_tube(const msg::Tube& tube);
   /// A pose sample received at now_ns.
   void on_pose(const msg::StateEnclosure& pose, std::int64_t now_ns);
-  void on_pose_deadline_missed() { ++counters_.pose_deadline_misses; }
+  /// The pose reader's deadline passed without a pose (DDS event).
+  void on_pose_deadline_missed();
 
   /// Runs one cycle if a new pose is there (see the file comment).
   TickOutput tick(std::int64_t now_ns);
@@ -63,11 +71,19 @@ class TrackerLoop {
 
  private:
   double seconds(std::int64_t ns) const { return static_cast<double>(ns - epoch_ns_) * 1e-9; }
+  /// Before the first cycle of a tracker: finds the robot's box in the whole tube.
+  void locate_first_pose(const StateBox& pose, TickOutput& out);
+  /// The once-per-silence warning of a missed pose deadline.
+  void warn_deadline_missed(TickOutput& out);
 
   NodeSettings settings_;
   std::int64_t epoch_ns_;
   std::optional<tracking::Tracker> tracker_;
   std::uint64_t plan_id_ = 0;
+  StateBox goal_;
+  bool located_ = false;          // the first pose was searched for in the whole tube
+  bool deadline_missed_ = false;  // since the last pose
+  bool deadline_warned_ = false;
   std::string last_refusal_;
   std::optional<msg::StateEnclosure> pose_;
   std::int64_t pose_received_ns_ = 0;

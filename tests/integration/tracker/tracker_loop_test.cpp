@@ -123,5 +123,51 @@ TEST(TrackerLoop, RefusesATubeTheRobotIsNotInAndAMalformedOne) {
   EXPECT_TRUE(loop.tick(kEpoch + 1'000'000).command.has_value());
 }
 
+msg::StateEnclosure pose_at(double x, double y, double theta, std::uint64_t seq, std::int64_t t) {
+  msg::StateEnclosure pose;
+  pose.header.stamp = plant_node::time_from_ns(t);
+  pose.seq = seq;
+  pose.box = {{x - 0.02, x + 0.02}, {y - 0.02, y + 0.02}, {theta - 0.01, theta + 0.01}};
+  return pose;
+}
+
+// A tracker respawned in the middle of a run: the robot is far along the tube, beyond the
+// locator's window from the first box; the first pose is searched for in the whole tube.
+TEST(TrackerLoop, ATrackerStartedMidRunLocatesTheRobotAlongTheWholeTube) {
+  plant::PolylineTubeSpec spec;
+  spec.waypoints = {{1.0, 1.0}, {1.0, 9.0}};
+  TrackerLoop loop(settings(), scenario(), kEpoch);
+  const msg::Tube tube = tube_message(spec, 5);
+  ASSERT_GT(tube.boxes.size(), 40U);  // far beyond the locator's window of 16 boxes
+  loop.on_tube(tube);
+  loop.on_pose(pose_at(1.0, 7.0, 1.5707963, 1, kEpoch), kEpoch);
+  const TickOutput out = loop.tick(kEpoch + 1'000'000);
+  EXPECT_TRUE(out.warnings.empty()) << out.warnings.front();
+  ASSERT_TRUE(out.command.has_value()) << loop.state_text();
+  EXPECT_GT(out.command->target_box, 20U);
+}
+
+// Poses stop: the missed deadline is said once per silence, and again after poses came back.
+TEST(TrackerLoop, SaysAMissedPoseDeadlineOncePerSilence) {
+  TrackerLoop loop(settings(), scenario(), kEpoch);
+  loop.on_pose_deadline_missed();  // before any pose: no stream has fallen silent
+  loop.on_tube(tube_message(corridor(1.0), 1));
+  EXPECT_TRUE(loop.tick(kEpoch).warnings.empty());
+  loop.on_pose(pose_at(1.0, 1.5, 1.5707963, 1, kEpoch), kEpoch);
+  EXPECT_TRUE(loop.tick(kEpoch + 1'000'000).warnings.empty());
+  loop.on_pose_deadline_missed();
+  loop.on_pose_deadline_missed();
+  const TickOutput first = loop.tick(kEpoch + 50'000'000);
+  ASSERT_EQ(first.warnings.size(), 1U);
+  EXPECT_NE(first.warnings.front().find("pose deadline missed"), std::string::npos);
+  EXPECT_NE(first.warnings.front().find("3 misses"), std::string::npos) << first.warnings.front();
+  EXPECT_TRUE(loop.tick(kEpoch + 60'000'000).warnings.empty());
+  loop.on_pose(pose_at(1.0, 1.5, 1.5707963, 2, kEpoch + 60'000'000), kEpoch + 61'000'000);
+  EXPECT_TRUE(loop.tick(kEpoch + 62'000'000).warnings.empty());
+  loop.on_pose_deadline_missed();
+  EXPECT_EQ(loop.tick(kEpoch + 110'000'000).warnings.size(), 1U);
+  EXPECT_EQ(loop.counters().pose_deadline_misses, 4U);
+}
+
 }  // namespace
 }  // namespace vtt::tracker_node
