@@ -2,62 +2,15 @@
 // `fastdds shm clean` so that nothing of it is left. The control run with --no-shm-clean
 // shows that the check below does see such leftovers.
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/file.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <set>
 
 #include "launch_test_fixture.hpp"
+#include "shm_files.hpp"
 
 namespace vtt::launch::testing {
 namespace {
-
-namespace fs = std::filesystem;
-
-std::set<std::string> shm_files() {
-  std::set<std::string> names;
-  std::error_code ec;
-  for (auto it = fs::directory_iterator("/dev/shm", ec); !ec && it != fs::directory_iterator();
-       it.increment(ec)) {
-    names.insert(it->path().filename().string());
-  }
-  return names;
-}
-
-// Fast DDS holds an flock on "<segment>_el" for as long as the segment's owner lives.
-bool lock_held(const std::string& name) {
-  const int fd = ::open(("/dev/shm/" + name).c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    return false;
-  }
-  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
-  ::close(fd);
-  return held;
-}
-
-// Lock files created since `before` that still exist and whose owner is gone.
-std::vector<std::string> new_zombies(const std::set<std::string>& before) {
-  std::vector<std::string> zombies;
-  for (const std::string& name : shm_files()) {
-    const bool lock_file = name.rfind("fastrtps_", 0) == 0 && name.size() > 3 &&
-                           name.compare(name.size() - 3, 3, "_el") == 0;
-    if (lock_file && before.count(name) == 0 && !lock_held(name)) {
-      zombies.push_back(name);
-    }
-  }
-  return zombies;
-}
-
-void remove_zombie(const std::string& lock_name) {
-  const std::string base = lock_name.substr(0, lock_name.size() - 3);
-  std::error_code ec;
-  for (const std::string& f : {lock_name, base, "sem." + base + "_mutex"}) {
-    fs::remove("/dev/shm/" + f, ec);
-  }
-}
 
 class FastDdsShmTest : public LaunchTest {
  protected:
