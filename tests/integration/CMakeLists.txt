@@ -14,4 +14,5 @@ add_subdirectory(ros2)
 if(TARGET vtt::demo_monitor)
   add_subdirectory(demo)
 endif()
+add_subdirectory(rogue)
 add_subdirectory(faults)  # needs demo_monitor and every node: guarded inside
