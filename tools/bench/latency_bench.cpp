@@ -92,7 +92,7 @@ double tube_length_m(const LatencyOptions& o) {
 std::string write_bench_scenario(const LatencyOptions& o) {
   const std::string reference = o.source_dir + "/config/scenarios/reference.yaml";
   const Scenario sc = scenario::load_scenario(reference);
-  const std::string path = "/tmp/vtt_bench_latency." + std::to_string(::getpid()) + ".yaml";
+  std::string path = "/tmp/vtt_bench_latency." + std::to_string(::getpid()) + ".yaml";
   const double length = tube_length_m(o);
   std::ofstream out(path);
   out.precision(17);

@@ -67,10 +67,10 @@ double positive(const std::string& option, const std::string& value, bool zero_o
 }
 
 std::vector<VendorMix> parse_mixes(const std::string& list) {
-  const std::vector<VendorMix> known = {{"cyclone-cyclone", "cyclonedds", "cyclonedds"},
-                                        {"fastdds-fastdds", "fastdds", "fastdds"},
-                                        {"fastdds-cyclone", "fastdds", "cyclonedds"},
-                                        {"cyclone-fastdds", "cyclonedds", "fastdds"}};
+  std::vector<VendorMix> known = {{"cyclone-cyclone", "cyclonedds", "cyclonedds"},
+                                  {"fastdds-fastdds", "fastdds", "fastdds"},
+                                  {"fastdds-cyclone", "fastdds", "cyclonedds"},
+                                  {"cyclone-fastdds", "cyclonedds", "fastdds"}};
   if (list.empty()) return known;
   std::vector<VendorMix> out;
   std::stringstream in(list);
@@ -142,7 +142,8 @@ LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool&
     } else if (a == "--ddsperf-result") {  // internal: "<median us>/<bytes>", median may be "-"
       const std::string v = value();
       const auto slash = v.find('/');
-      if (slash == std::string::npos) throw std::invalid_argument(a + ": bad value '" + v + "'");
+      if (slash == std::string::npos)
+        throw std::invalid_argument("--ddsperf-result: bad value " + v);
       if (v.substr(0, slash) != "-") o.ddsperf_us = std::stod(v.substr(0, slash));
       o.ddsperf_bytes = std::stoul(v.substr(slash + 1));
     } else if (a == "--echo") {  // internal: the ping-pong peer

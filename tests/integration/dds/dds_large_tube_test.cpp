@@ -18,9 +18,10 @@ namespace {
 
 using std::chrono::seconds;
 
-/// The latency area's domains (180-189), one per running test (domain_lease.hpp).
+/// The latency area's domains 180-188, one per running test (domain_lease.hpp); 189 is
+/// vtt_bench_latency's default.
 constexpr int kFirstDomain = 180;
-constexpr int kDomainCount = 10;
+constexpr int kDomainCount = 9;
 constexpr const char* kBoxes = "100000";
 
 class LargeTube : public ::testing::TestWithParam<VendorPair> {};
