@@ -21,3 +21,9 @@
     disturbance_mode: uniform
     max_run_time_s: 120.0
     linger_s: 0.5
+    # Defence in depth: the plant checks every command against the tube itself (the claimed
+    # enclosure, and its own validated simulation from its own pose) and refuses one that fails.
+    # containment must be the tracker's; the window is in tube boxes around the robot's own box.
+    containment: pose
+    tube_check_behind_boxes: 8
+    tube_check_ahead_boxes: 24

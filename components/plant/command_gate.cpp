@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "plant/ros_time.hpp"
 
@@ -23,13 +24,23 @@ Verdict refuse(Refusal r, const std::string& detail) { return {r, detail}; }
 }  // namespace
 
 std::string_view to_string(Refusal r) {
-  static constexpr std::array<std::string_view, kRefusalKinds> kNames = {
-      "non_finite", "out_of_bounds", "bad_horizon", "old_sequence", "expired",
-      "late",       "too_early",     "cancelled",   "malformed",    "finished"};
+  static constexpr std::array<std::string_view, kRefusalKinds> kNames = {"non_finite",
+                                                                         "out_of_bounds",
+                                                                         "bad_horizon",
+                                                                         "old_sequence",
+                                                                         "expired",
+                                                                         "late",
+                                                                         "too_early",
+                                                                         "cancelled",
+                                                                         "no_tube",
+                                                                         "claim_outside_tube",
+                                                                         "revalidation_failed",
+                                                                         "malformed",
+                                                                         "finished"};
   return kNames.at(static_cast<std::size_t>(r));
 }
 
-CommandGate::CommandGate(GateLimits limits) : limits_(limits) {
+CommandGate::CommandGate(GateLimits limits) : limits_(std::move(limits)), tube_(limits_.tube) {
   const ControlBounds& b = limits_.controls;
   if (!(b.v_min >= 0.0 && b.v_min <= b.v_max && std::isfinite(b.v_max) && b.u_min <= b.u_max &&
         std::isfinite(b.u_min) && std::isfinite(b.u_max))) {
@@ -45,7 +56,25 @@ CommandGate::CommandGate(GateLimits limits) : limits_(limits) {
   }
 }
 
-Verdict CommandGate::judge(const msg::Command& c, std::int64_t now_ns) const {
+Verdict CommandGate::judge(const msg::Command& c, std::int64_t now_ns, const OwnMotion& own) {
+  Verdict verdict = judge_timing_and_bounds(c, now_ns);
+  return verdict.accepted() ? judge_against_tube(c, own) : verdict;
+}
+
+Verdict CommandGate::judge_against_tube(const msg::Command& c, const OwnMotion& own) {
+  if (!tube_.has_tube()) {
+    return refuse(Refusal::kNoTube, "no tube received yet: nothing to check the command against");
+  }
+  if (!own.pose) {
+    return refuse(Refusal::kNotRevalidated, "no pose enclosure of the plant's own yet");
+  }
+  if (TubeProblem p = tube_.locate(*own.pose)) return refuse(Refusal::kNotRevalidated, *p);
+  if (TubeProblem p = tube_.check_claim(c)) return refuse(Refusal::kClaimOutsideTube, *p);
+  if (TubeProblem p = tube_.revalidate(c, own)) return refuse(Refusal::kNotRevalidated, *p);
+  return {};
+}
+
+Verdict CommandGate::judge_timing_and_bounds(const msg::Command& c, std::int64_t now_ns) const {
   std::ostringstream os;
   os.precision(17);
   if (!std::isfinite(c.v) || !std::isfinite(c.u)) {

@@ -20,14 +20,21 @@
 ///    pose; a command far in the future was computed from a prediction the plant cannot check);
 ///  - kCancelled: it starts before the end of a window the plant cancelled by a safe stop
 ///    (the tracker may still believe the cancelled command runs; see PlantController).
-/// Issue 7 adds checks against the tube after these (defence in depth).
+/// Then the checks against the tube (defence in depth, tube_check.hpp):
+///  - kNoTube: no tube received yet (nothing to check the command against);
+///  - kClaimOutsideTube: (a) a step of the claimed horizon enclosure is not inside the tube;
+///  - kNotRevalidated: (b) the plant's own validated simulation of the command, from its own
+///    latest pose enclosure, leaves the tube (or the plant has no pose enclosure yet, or its pose
+///    is in no tube box).
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/scenario/scenario.hpp"
 #include "dds/messages/vtt_msgs.hpp"
+#include "plant/tube_check.hpp"
 
 namespace vtt::plant_node {
 
@@ -40,10 +47,13 @@ enum class Refusal : int {
   kLate,
   kTooEarly,
   kCancelled,
+  kNoTube,
+  kClaimOutsideTube,
+  kNotRevalidated,
   kMalformed,  ///< dropped by the transport's edge validation (not produced by judge())
   kFinished,   ///< arrived after the goal was reached (PlantController)
 };
-inline constexpr int kRefusalKinds = 10;
+inline constexpr int kRefusalKinds = 13;
 
 /// Stable snake_case name ("late", "out_of_bounds", ...), used in status keys and logs.
 std::string_view to_string(Refusal r);
@@ -52,6 +62,7 @@ struct GateLimits {
   ControlBounds controls;  ///< commanded bounds [m/s], [rad/s]
   std::int64_t max_horizon_ns = 500'000'000;
   std::int64_t max_lead_ns = 500'000'000;
+  TubeCheckSettings tube;  ///< disturbance bounds, containment, window (rules a and b)
 };
 
 /// The verdict on one command: accepted, or refused with the reason and a readable explanation
@@ -67,17 +78,29 @@ class CommandGate {
   /// Throws std::invalid_argument for inconsistent limits (v_min > v_max, v_min < 0, ...).
   explicit CommandGate(GateLimits limits);
 
-  /// Judges `c` at time now_ns (ns since the epoch). Does not change the gate's state.
-  Verdict judge(const msg::Command& c, std::int64_t now_ns) const;
+  /// Judges `c` at time now_ns (ns since the epoch) by every rule, `own` being what the plant
+  /// knows of its own motion (rule b). Changes no sequence or cancellation state (only the tube
+  /// locator's position and the cost figures).
+  Verdict judge(const msg::Command& c, std::int64_t now_ns, const OwnMotion& own);
+  /// A tube to check the commands against (TubeCheck::install); returns a log line.
+  std::string install_tube(PreparedTube tube) { return tube_.install(std::move(tube)); }
+  /// A malformed tube sample (TubeCheck::on_malformed_tube); returns a log line.
+  std::string refuse_tube(const std::string& reason) { return tube_.on_malformed_tube(reason); }
   /// Records `c` as accepted (the sequence check compares with it from now on).
   void accept(const msg::Command& c);
   /// Refuse every command that starts before `until_ns` (a window cancelled by a safe stop).
   void cancel_until(std::int64_t until_ns);
 
   const GateLimits& limits() const { return limits_; }
+  const TubeCheck& tube() const { return tube_; }
 
  private:
+  /// The rules before the tube's (kNonFinite .. kCancelled).
+  Verdict judge_timing_and_bounds(const msg::Command& c, std::int64_t now_ns) const;
+  Verdict judge_against_tube(const msg::Command& c, const OwnMotion& own);
+
   GateLimits limits_;
+  TubeCheck tube_;
   bool have_last_ = false;
   std::uint64_t last_seq_ = 0;
   std::int64_t last_stamp_ns_ = 0;

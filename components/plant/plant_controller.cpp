@@ -19,14 +19,6 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 /// moves the heading by < 1e-10 rad, far below what any enclosure resolves.
 constexpr std::int64_t kBrakeNs = 1;
 
-std::string box_text(const StateBox& b) {
-  std::ostringstream os;
-  os.precision(6);
-  os << "x [" << b(0).lower() << ", " << b(0).upper() << "] y [" << b(1).lower() << ", "
-     << b(1).upper() << "] theta [" << b(2).lower() << ", " << b(2).upper() << "]";
-  return os.str();
-}
-
 }  // namespace
 
 std::uint64_t PlantCounters::refused_total() const {
@@ -59,7 +51,7 @@ void PlantController::event(bool warning, const std::string& text) {
 
 bool PlantController::commanded_at(std::int64_t t) const {
   for (auto w = windows_.rbegin(); w != windows_.rend(); ++w) {
-    if (w->start <= t) return t < w->end;
+    if (w->start_ns <= t) return t < w->end_ns;
   }
   return false;
 }
@@ -68,9 +60,9 @@ bool PlantController::expecting_at(std::int64_t t) const {
   // A window is in force from its start until its end or the next window's start.
   for (std::size_t i = 0; i < windows_.size(); ++i) {
     const std::int64_t end = i + 1 < windows_.size()
-                                 ? std::min(windows_[i].end, windows_[i + 1].start)
-                                 : windows_[i].end;
-    if (!windows_[i].stop && end > t) return true;
+                                 ? std::min(windows_[i].end_ns, windows_[i + 1].start_ns)
+                                 : windows_[i].end_ns;
+    if (!is_stop(windows_[i]) && end > t) return true;
   }
   return false;
 }
@@ -78,8 +70,8 @@ bool PlantController::expecting_at(std::int64_t t) const {
 std::int64_t PlantController::next_change_after(std::int64_t t) const {
   std::int64_t next = kNever;
   for (const Window& w : windows_) {
-    if (w.start > t) next = std::min(next, w.start);
-    if (w.start <= t && w.end > t) next = std::min(next, w.end);
+    if (w.start_ns > t) next = std::min(next, w.start_ns);
+    if (w.start_ns <= t && w.end_ns > t) next = std::min(next, w.end_ns);
   }
   return next;
 }
@@ -88,24 +80,26 @@ void PlantController::advance(std::int64_t now_ns) {
   while (time_ns_ < now_ns) {
     step_to(std::min(now_ns, next_change_after(time_ns_)));
   }
+  drop_stale_awaiting();
 }
 
 void PlantController::step_to(std::int64_t t) {
   plant_.advance_to(rel(t));
   time_ns_ = t;
   note_motion(t);
-  prune(t);
+  // Rule (b) re-validates from the latest pose: keep every window that may be in force since.
+  prune(pose_ ? std::min(t, pose_ns_) : t);
 }
 
 void PlantController::note_motion(std::int64_t t) {
   const Window* in_force = nullptr;
   for (auto w = windows_.rbegin(); w != windows_.rend(); ++w) {
-    if (w->start <= t) {
-      if (t < w->end) in_force = &*w;
+    if (w->start_ns <= t) {
+      if (t < w->end_ns) in_force = &*w;
       break;
     }
   }
-  const bool moving = in_force != nullptr && !in_force->stop;
+  const bool moving = in_force != nullptr && !is_stop(*in_force);
   if (moving && !was_moving_) {
     if (was_stopped_by_fault_) {
       ++counters_.resumes;
@@ -133,12 +127,12 @@ void PlantController::note_motion(std::int64_t t) {
 
 void PlantController::prune(std::int64_t t) {
   // A window whose successor has started is never in force again; nor is an expired one.
-  while (windows_.size() >= 2 && windows_[1].start <= t) windows_.erase(windows_.begin());
-  if (!windows_.empty() && windows_.front().end <= t) windows_.erase(windows_.begin());
+  while (windows_.size() >= 2 && windows_[1].start_ns <= t) windows_.erase(windows_.begin());
+  if (!windows_.empty() && windows_.front().end_ns <= t) windows_.erase(windows_.begin());
 }
 
 void PlantController::schedule(const Window& w) {
-  std::erase_if(windows_, [&](const Window& s) { return s.start >= w.start; });
+  std::erase_if(windows_, [&](const Window& s) { return s.start_ns >= w.start_ns; });
   windows_.push_back(w);
 }
 
@@ -146,7 +140,19 @@ Verdict PlantController::on_command(const msg::Command& c, std::int64_t now_ns) 
   advance(now_ns);
   ++counters_.received;
   Verdict verdict = goal_reached_ ? Verdict{Refusal::kFinished, "the goal is already reached"}
-                                  : gate_.judge(c, time_ns_);
+                                  : gate_.judge(c, time_ns_, {pose_, pose_ns_, windows_});
+  if (verdict.refusal == Refusal::kNoTube) {
+    // The tracker commands only once it has the tube, but the tube may reach the plant a few ms
+    // after the first command (another reader, another vendor): hold the newest such command
+    // until the tube arrives, and judge it then by every rule, or refuse it at its start.
+    if (awaiting_tube_) refuse(*awaiting_tube_, verdict);
+    awaiting_tube_ = c;
+    return verdict;
+  }
+  return apply(c, verdict);
+}
+
+Verdict PlantController::apply(const msg::Command& c, Verdict verdict) {
   if (verdict.accepted()) {
     const std::int64_t start = to_ns(c.start);
     const std::int64_t horizon = to_ns(c.horizon);
@@ -154,17 +160,43 @@ Verdict PlantController::on_command(const msg::Command& c, std::int64_t now_ns) 
       verdict = {Refusal::kLate, "the simulation refused it (start before its time)"};
     } else {
       gate_.accept(c);
-      schedule({start, start + horizon, c.v == 0.0});
+      schedule({start, start + horizon, c.v, c.u});
       ++counters_.accepted;
       note_motion(time_ns_);
       return verdict;
     }
   }
+  refuse(c, verdict);
+  return verdict;
+}
+
+void PlantController::refuse(const msg::Command& c, const Verdict& verdict) {
   ++counters_.refused[static_cast<std::size_t>(*verdict.refusal)];
   last_refusal_ = "seq " + std::to_string(c.seq) + ": " + std::string(to_string(*verdict.refusal)) +
                   ": " + verdict.detail;
   event(true, "refused command " + last_refusal_);
-  return verdict;
+}
+
+void PlantController::drop_stale_awaiting() {
+  if (awaiting_tube_ && to_ns(awaiting_tube_->start) < time_ns_) {
+    refuse(*awaiting_tube_, {Refusal::kNoTube, "no tube received before its start"});
+    awaiting_tube_.reset();
+  }
+}
+
+void PlantController::on_tube(PreparedTube tube, std::int64_t now_ns) {
+  advance(now_ns);
+  const std::uint64_t refused = gate_.tube().tubes_refused();
+  const std::string line = gate_.install_tube(std::move(tube));
+  event(gate_.tube().tubes_refused() > refused, line);
+  if (awaiting_tube_ && gate_.tube().has_tube()) {
+    const msg::Command c = *std::exchange(awaiting_tube_, std::nullopt);
+    apply(c, gate_.judge(c, time_ns_, {pose_, pose_ns_, windows_}));
+  }
+}
+
+void PlantController::on_malformed_tube(const std::string& reason) {
+  event(true, gate_.refuse_tube(reason));
 }
 
 void PlantController::on_malformed_command(const std::string& reason) {
@@ -189,10 +221,10 @@ void PlantController::on_silence(Silence cause, std::int64_t now_ns) {
   ++(cause == Silence::kDeadlineMissed ? counters_.deadline_misses : counters_.tracker_lost);
   ++counters_.safe_stops;
   std::int64_t cancelled_end = time_ns_;
-  for (const Window& w : windows_) cancelled_end = std::max(cancelled_end, w.end);
+  for (const Window& w : windows_) cancelled_end = std::max(cancelled_end, w.end_ns);
   gate_.cancel_until(cancelled_end);
   plant_.submit({0.0, 0.0, rel(time_ns_), static_cast<double>(kBrakeNs) * 1e-9});
-  schedule({time_ns_, time_ns_ + kBrakeNs, true});
+  schedule({time_ns_, time_ns_ + kBrakeNs, 0.0, 0.0});
   silence_brake_ = true;
   was_stopped_by_fault_ = true;
   was_moving_ = false;
@@ -207,6 +239,8 @@ void PlantController::on_silence(Silence cause, std::int64_t now_ns) {
 StateBox PlantController::measure() {
   ++counters_.poses;
   StateBox enclosure = sensor_.measure(plant_.state());
+  pose_ = enclosure;
+  pose_ns_ = time_ns_;
   const bool idle = !commanded_at(time_ns_) && next_change_after(time_ns_) == kNever;
   if (!goal_reached_ && idle && subset_of(enclosure, settings_.goal)) {
     goal_reached_ = true;

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,7 +68,18 @@ class PlantController {
   /// Integrates the true state up to now_ns (no-op for a time not after the plant's).
   void advance(std::int64_t now_ns);
   /// Judges a received command at now_ns (after advancing there) and schedules it if valid.
+  /// Before any tube the newest command waits for one (its verdict says kNoTube): on_tube
+  /// judges it by every rule; if its start passes first it is refused (kNoTube).
   Verdict on_command(const msg::Command& c, std::int64_t now_ns);
+  /// A tube sample: a new plan id replaces the tube every command is checked against
+  /// (CommandGate, tube_check.hpp); logged as an event.
+  /// Received at now_ns (advances there first).
+  void on_tube(PreparedTube tube, std::int64_t now_ns);
+  void on_tube(const msg::Tube& tube, std::int64_t now_ns) {
+    on_tube(TubeCheck::prepare(tube), now_ns);
+  }
+  /// A tube sample the transport's edge validation dropped: refused, the tube kept.
+  void on_malformed_tube(const std::string& reason);
   /// A command the transport's edge validation dropped (the reason names the field): counted as
   /// kNonFinite when the reason is a NaN or infinite number, else kMalformed.
   void on_malformed_command(const std::string& reason);
@@ -89,20 +101,27 @@ class PlantController {
   const std::string& state_text() const { return state_text_; }
   const PlantCounters& counters() const { return counters_; }
   const std::string& last_refusal() const { return last_refusal_; }
+  /// The tube the commands are checked against, and the cost of the re-validation.
+  const TubeCheck& tube_check() const { return gate_.tube(); }
   /// Events since the last call, oldest first.
   std::vector<PlantEvent> take_events();
 
  private:
-  struct Window {
-    std::int64_t start, end;
-    bool stop;  ///< v == 0: the tracker's stop; silence after it is expected
-  };
+  using Window = ScheduledControl;
+  /// v == 0: the tracker's stop (or the plant's brake); silence after it is expected.
+  static bool is_stop(const Window& w) { return w.v == 0.0; }
 
   double rel(std::int64_t ns) const { return static_cast<double>(ns - epoch_ns_) * 1e-9; }
   bool commanded_at(std::int64_t t) const;
   bool expecting_at(std::int64_t t) const;
   std::int64_t next_change_after(std::int64_t t) const;
   void step_to(std::int64_t t);
+  /// Schedules an accepted command (refused after all if the simulation will not take it), or
+  /// counts the refusal.
+  Verdict apply(const msg::Command& c, Verdict verdict);
+  void refuse(const msg::Command& c, const Verdict& verdict);
+  /// Refuses the command waiting for the tube once its start has passed.
+  void drop_stale_awaiting();
   void note_motion(std::int64_t t);
   void schedule(const Window& w);
   void prune(std::int64_t t);
@@ -114,7 +133,11 @@ class PlantController {
   plant::DubinsPlant plant_;
   plant::PoseSensor sensor_;
   CommandGate gate_;
-  std::vector<Window> windows_;  // mirrors the DubinsPlant schedule, sorted by start
+  // Mirrors the DubinsPlant schedule, sorted by start, from the latest pose's time on.
+  std::vector<Window> windows_;
+  std::optional<StateBox> pose_;               // the latest pose enclosure (rule b starts from it)
+  std::optional<msg::Command> awaiting_tube_;  // received before any tube (see on_command)
+  std::int64_t pose_ns_ = 0;
   bool was_moving_ = false;
   bool was_stopped_by_fault_ = false;
   bool silence_brake_ = false;  // the current brake came from on_silence (already reported)

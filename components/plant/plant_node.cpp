@@ -106,9 +106,30 @@ PlantNode::PlantNode(const dds::ParticipantOptions& participant,
       [this](const msg::Command& c, const dds::SampleInfo&) { on_command(c); }, std::move(events),
       TopicNaming::kRaw));
   graph_.add(*command_);
+  subscribe_tube(identity);
 }
 
-PlantNode::~PlantNode() { command_.reset(); }
+PlantNode::~PlantNode() {
+  command_.reset();
+  tube_.reset();
+}
+
+void PlantNode::subscribe_tube(const config::NodeIdentity& identity) {
+  dds::ReaderEvents events;
+  events.rejected = [this](const dds::RejectedSample& r) {
+    const std::lock_guard lock(mutex_);
+    controller_.on_malformed_tube(r.reason);
+  };
+  tube_.emplace(participant_.create_reader<msg::Tube>(
+      identity.dds_topic(kTubeTopic), qos_.at("tube"),
+      [this](const msg::Tube& t, const dds::SampleInfo&) {
+        PreparedTube prepared = TubeCheck::prepare(t);
+        const std::lock_guard lock(mutex_);
+        controller_.on_tube(std::move(prepared), wall_clock_ns());
+      },
+      std::move(events), TopicNaming::kRaw));
+  graph_.add(*tube_);
+}
 
 void PlantNode::on_command(const msg::Command& command) {
   const std::lock_guard lock(mutex_);
@@ -192,9 +213,15 @@ std::string PlantNode::timing_text() {
   const std::lock_guard lock(mutex_);
   std::ostringstream os;
   os.precision(3);
+  const CheckCost& cost = controller_.tube_check().cost();
   os << "worst pose delay " << static_cast<double>(counts_.max_pose_lateness_ns) * 1e-6
      << " ms, slowest write " << static_cast<double>(counts_.max_write_ns) * 1e-6 << " ms ("
-     << counts_.max_write_topic << ")";
+     << counts_.max_write_topic << "), " << cost.count << " commands re-validated against the tube"
+     << " (mean "
+     << (cost.count > 0
+             ? static_cast<double>(cost.total_ns) * 1e-3 / static_cast<double>(cost.count)
+             : 0.0)
+     << " us, max " << static_cast<double>(cost.max_ns) * 1e-3 << " us)";
   return os.str();
 }
 

@@ -4,7 +4,9 @@
 /// Threads: run() owns the simulation clock, publishing the ground truth, the pose enclosure and
 /// the status on their periods; the command reader's callbacks (a vendor thread) judge and
 /// schedule commands at their arrival time. Both lock one mutex around the controller, whose
-/// calls are short (closed-form integration, no allocation-heavy work).
+/// calls are short (closed-form integration; the validated re-check of a command against the
+/// tube, tube_check.hpp, takes tens of microseconds). A tube sample is converted outside the
+/// lock (it may have 10^6 boxes) and installed under it.
 #include <atomic>
 #include <cstdint>
 #include <iosfwd>
@@ -58,6 +60,8 @@ class PlantNode {
   void timed_write(dds::Writer<T>& writer, const T& sample);
   std::string timing_text();
   void on_command(const msg::Command& command);
+  /// Subscribes to the tube (QoS "tube": reliable, transient local, as the tracker).
+  void subscribe_tube(const config::NodeIdentity& identity);
   void on_silence(Silence cause);
   void publish_status(std::int64_t now_ns);
   void print_events(std::ostream& out, std::ostream& err);
@@ -77,6 +81,7 @@ class PlantNode {
   dds::Writer<msg::StateStamped> truth_;
   dds::Writer<msg::DiagnosticArray> status_;
   // Last: destroyed first, so no callback runs while the rest is torn down.
+  std::optional<dds::Reader<msg::Tube>> tube_;
   std::optional<dds::Reader<msg::Command>> command_;
 };
 

@@ -24,13 +24,28 @@ std::string path_parameter(const config::ParameterSet& p, std::string_view name)
   return (std::filesystem::path(parameter->where.file).parent_path() / path).lexically_normal();
 }
 
-double positive_or(const config::ParameterSet& p, std::string_view name, double fallback) {
-  return p.has(name) ? p.required_positive(name) : fallback;
+// Durations are capped so that every one converts to int64 nanoseconds (seconds_to_ns) with room
+// to add them to a clock reading; 10^6 s is far beyond any run.
+constexpr double kMaxSeconds = 1e6;
+// A loop period below this would spin a core without doing anything useful.
+constexpr double kMinLoopPeriodS = 1e-4;
+// The disturbance is redrawn every switch period: far shorter would redraw millions of times
+// per pose period (a period of 1e-300 s hung the process).
+constexpr double kMinSwitchPeriodS = 1e-6;
+
+double positive_or(const config::ParameterSet& p, std::string_view name, double fallback,
+                   double min = 0.0) {
+  if (!p.has(name)) return fallback;
+  const double value = p.required_positive(name);
+  if (value < min || value > kMaxSeconds) {
+    (void)p.required_in_range<double>(name, min, kMaxSeconds);  // throws, at the value's line
+  }
+  return value;
 }
 
 double non_negative_or(const config::ParameterSet& p, std::string_view name, double fallback) {
   if (!p.has(name)) return fallback;
-  return p.required_in_range<double>(name, 0.0, 1e9);
+  return p.required_in_range<double>(name, 0.0, kMaxSeconds);
 }
 
 plant::DisturbanceMode mode_from(const config::ParameterSet& p) {
@@ -40,6 +55,19 @@ plant::DisturbanceMode mode_from(const config::ParameterSet& p) {
   if (text == "bang_bang") return plant::DisturbanceMode::kBangBang;
   p.fail(*p.find("disturbance_mode"),
          "expected one of none, uniform, bang_bang, got \"" + text + "\"");
+}
+
+tracking::CoverDims containment_from(const config::ParameterSet& p) {
+  const std::string text = p.optional<std::string>("containment", "pose");
+  if (text == "pose") return tracking::CoverDims::kPose;
+  if (text == "position") return tracking::CoverDims::kPosition;
+  p.fail(*p.find("containment"),
+         "expected pose or position (as the tracker's containment), got \"" + text + "\"");
+}
+
+std::size_t boxes_or(const config::ParameterSet& p, std::string_view name, std::size_t fallback) {
+  if (!p.has(name)) return fallback;
+  return static_cast<std::size_t>(p.required_in_range<int>(name, 0, 1'000'000));
 }
 
 std::optional<Eigen::Vector3d> initial_state_from(const config::ParameterSet& p) {
@@ -57,24 +85,30 @@ PlantSettings plant_settings_from(const config::ParameterSet& p) {
   p.expect_only({"scenario_file", "qos_file", "frame_id", "seed", "initial_state", "pose_period_s",
                  "ground_truth_period_s", "status_period_s", "command_deadline_s",
                  "max_command_horizon_s", "max_command_lead_s", "disturbance_switch_period_s",
-                 "disturbance_mode", "max_run_time_s", "linger_s"});
+                 "disturbance_mode", "max_run_time_s", "linger_s", "containment",
+                 "tube_check_behind_boxes", "tube_check_ahead_boxes"});
   PlantSettings s;
   s.scenario_file = path_parameter(p, "scenario_file");
   s.qos_file = path_parameter(p, "qos_file");
   s.frame_id = p.optional<std::string>("frame_id", s.frame_id);
   s.seed = p.optional<std::uint64_t>("seed", s.seed);
   s.initial_state = initial_state_from(p);
-  s.pose_period_s = positive_or(p, "pose_period_s", s.pose_period_s);
-  s.ground_truth_period_s = positive_or(p, "ground_truth_period_s", s.ground_truth_period_s);
-  s.status_period_s = positive_or(p, "status_period_s", s.status_period_s);
+  if (s.initial_state) s.initial_state_where = p.find("initial_state")->where;
+  s.pose_period_s = positive_or(p, "pose_period_s", s.pose_period_s, kMinLoopPeriodS);
+  s.ground_truth_period_s =
+      positive_or(p, "ground_truth_period_s", s.ground_truth_period_s, kMinLoopPeriodS);
+  s.status_period_s = positive_or(p, "status_period_s", s.status_period_s, kMinLoopPeriodS);
   s.command_deadline_s = positive_or(p, "command_deadline_s", s.command_deadline_s);
   s.max_command_horizon_s = positive_or(p, "max_command_horizon_s", s.max_command_horizon_s);
   s.max_command_lead_s = non_negative_or(p, "max_command_lead_s", s.max_command_lead_s);
-  s.disturbance_switch_period_s =
-      positive_or(p, "disturbance_switch_period_s", s.disturbance_switch_period_s);
+  s.disturbance_switch_period_s = positive_or(p, "disturbance_switch_period_s",
+                                              s.disturbance_switch_period_s, kMinSwitchPeriodS);
   s.disturbance_mode = mode_from(p);
   s.max_run_time_s = positive_or(p, "max_run_time_s", s.max_run_time_s);
   s.linger_s = non_negative_or(p, "linger_s", s.linger_s);
+  s.containment = containment_from(p);
+  s.tube_check_behind_boxes = boxes_or(p, "tube_check_behind_boxes", s.tube_check_behind_boxes);
+  s.tube_check_ahead_boxes = boxes_or(p, "tube_check_ahead_boxes", s.tube_check_ahead_boxes);
   return s;
 }
 
@@ -84,6 +118,12 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   c.gate.max_horizon_ns = seconds_to_ns(settings.max_command_horizon_s);
   c.gate.max_lead_ns = seconds_to_ns(settings.max_command_lead_s);
   c.disturbance = {scenario.disturbance.dv, scenario.disturbance.du};
+  // The plant's own check of every command uses the bounds the plant itself declares.
+  c.gate.tube.validator.speed_disturbance = scenario.disturbance.dv;
+  c.gate.tube.validator.turn_disturbance = scenario.disturbance.du;
+  c.gate.tube.validator.cover.dims = settings.containment;
+  c.gate.tube.behind_boxes = settings.tube_check_behind_boxes;
+  c.gate.tube.ahead_boxes = settings.tube_check_ahead_boxes;
   c.disturbance_mode = settings.disturbance_mode;
   c.switch_period_s = settings.disturbance_switch_period_s;
   c.sensor = {scenario.sensor.x, scenario.sensor.y, scenario.sensor.theta};
@@ -92,9 +132,10 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   if (settings.initial_state) {
     c.x0 = *settings.initial_state;
     if (!contains(scenario.initial, c.x0)) {
+      // A ConfigError at the parameter's line, so the main reports file:line like any other.
       std::ostringstream os;
       os << "initial_state (" << c.x0.transpose() << ") is outside the scenario's initial box";
-      throw std::invalid_argument(os.str());
+      throw config::ConfigError(settings.initial_state_where, "initial_state", os.str());
     }
   } else {
     // Its own stream (not the disturbance's or the sensor's), so changing one leaves the others.
@@ -124,6 +165,10 @@ std::string plant_parameters_help() {
   disturbance_mode             none | uniform | bang_bang (uniform)
   max_run_time_s               exit 1 if the goal is not reached by then (120)
   linger_s                     keep publishing after the goal, then exit 0 (0.5)
+  containment                  pose | position: what the plant's own check of every command
+                               against the tube means by inside (the tracker's value) (pose)
+  tube_check_behind_boxes      tube boxes before the robot's own box counted as the tube (8)
+  tube_check_ahead_boxes       tube boxes after it counted as the tube (24)
 Relative paths in a parameter file are relative to that file's folder.
 )";
 }

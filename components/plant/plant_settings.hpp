@@ -6,6 +6,7 @@
 /// config/scenarios/reference.yaml wherever the process runs); given with -p on the command line
 /// they are relative to the working directory.
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "config/parameter_set.hpp"
 #include "core/plant/disturbance_source.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/tracking/tube_cover.hpp"
 #include "plant/plant_controller.hpp"
 
 namespace vtt::plant_node {
@@ -24,9 +26,10 @@ struct PlantSettings {
   std::uint64_t seed = 1;  ///< disturbance, sensor offsets and the drawn initial state
   /// The true initial state; unset: drawn uniformly (seeded) inside the scenario's initial box.
   std::optional<Eigen::Vector3d> initial_state;
-  double pose_period_s = 0.02;          ///< pose enclosure rate (also the offered deadline)
-  double ground_truth_period_s = 0.01;  ///< ground-truth rate (debug topic)
-  double status_period_s = 0.2;         ///< status rate (and on every event)
+  config::SourceLocation initial_state_where;  ///< where initial_state was set (for errors)
+  double pose_period_s = 0.02;                 ///< pose enclosure rate (also the offered deadline)
+  double ground_truth_period_s = 0.01;         ///< ground-truth rate (debug topic)
+  double status_period_s = 0.2;                ///< status rate (and on every event)
   /// Requested deadline on /vtt/cmd [s]: a miss while moving brakes at once. Must not be shorter
   /// than the deadline the tracker's writer offers (DDS would not match them).
   double command_deadline_s = 0.08;
@@ -39,6 +42,12 @@ struct PlantSettings {
   /// Keep publishing this long after the goal is reached, so every reader gets the last
   /// samples, then exit 0 [s] (>= 0).
   double linger_s = 0.5;
+  /// What "inside the tube" means to the plant's own check of every command (tube_check.hpp):
+  /// it must be the tracker's `containment`, or honest commands are refused.
+  tracking::CoverDims containment = tracking::CoverDims::kPose;
+  /// Tube boxes before / after the robot's own box that the check counts as the tube.
+  std::size_t tube_check_behind_boxes = 8;
+  std::size_t tube_check_ahead_boxes = 24;
 };
 
 /// Reads the parameters; unknown ones and bad values are vtt::config::ConfigError at the line
@@ -47,7 +56,8 @@ PlantSettings plant_settings_from(const config::ParameterSet& parameters);
 
 /// The controller's settings: bounds, disturbance, sensor and goal from the scenario, the rest
 /// from the parameters; the initial state drawn (seeded) in the scenario's initial box unless
-/// given. Throws std::invalid_argument when a given initial state is outside the initial box.
+/// given. Throws vtt::config::ConfigError (at initial_state's line) when a given initial state is
+/// outside the initial box.
 ControllerSettings controller_settings(const Scenario& scenario, const PlantSettings& settings);
 
 /// The parameter names plant_settings_from reads (for --help).

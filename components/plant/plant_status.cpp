@@ -17,6 +17,13 @@ void add(msg::DiagnosticStatus& s, std::string_view key, std::uint64_t value) {
   add(s, key, std::to_string(value));
 }
 
+std::string micros(std::int64_t ns) {
+  std::ostringstream os;
+  os.precision(1);
+  os << std::fixed << static_cast<double>(ns) * 1e-3;
+  return os.str();
+}
+
 }  // namespace
 
 msg::DiagnosticArray make_plant_status(const PlantController& controller,
@@ -61,6 +68,15 @@ msg::DiagnosticArray make_plant_status(const PlantController& controller,
   add(s, k::kSafeStops, c.safe_stops);
   add(s, k::kResumes, c.resumes);
   add(s, k::kLastRefusal, controller.last_refusal());
+  const TubeCheck& tube = controller.tube_check();
+  add(s, k::kTubePlanId, tube.plan_id());
+  add(s, k::kTubeBoxes, static_cast<std::uint64_t>(tube.boxes()));
+  add(s, k::kTubesRefused, tube.tubes_refused());
+  const CheckCost& cost = tube.cost();
+  add(s, k::kRevalidations, cost.count);
+  add(s, k::kRevalidationMeanUs,
+      micros(cost.count > 0 ? cost.total_ns / static_cast<std::int64_t>(cost.count) : 0));
+  add(s, k::kRevalidationMaxUs, micros(cost.max_ns));
   msg::DiagnosticArray a;
   a.header.stamp = time_from_ns(stamp_ns);
   a.status.push_back(std::move(s));

@@ -7,6 +7,8 @@
 ///  - /vtt/pose               vtt_msgs/StateEnclosure  at the pose rate: a box that contains the
 ///                                                      true state at header.stamp
 ///  - /vtt/pose_midpoint      geometry_msgs/PoseStamped the midpoint of that box (for rviz, ros2)
+///  - /vtt/tube               vtt_msgs/Tube             subscribed (reliable, transient local):
+///                                                      every command is checked against it
 ///  - /vtt/cmd                vtt_msgs/Command          subscribed: applied on [start, start +
 ///                                                      horizon] if it passes CommandGate
 ///  - /vtt/debug/ground_truth vtt_msgs/StateStamped     the true state: ONLY for tests and figures
@@ -18,6 +20,7 @@ namespace vtt::plant_node {
 
 inline constexpr std::string_view kPoseTopic = "/vtt/pose";
 inline constexpr std::string_view kPoseMidpointTopic = "/vtt/pose_midpoint";
+inline constexpr std::string_view kTubeTopic = "/vtt/tube";
 inline constexpr std::string_view kCommandTopic = "/vtt/cmd";
 inline constexpr std::string_view kGroundTruthTopic = "/vtt/debug/ground_truth";
 inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
@@ -42,6 +45,14 @@ inline constexpr std::string_view kIdleSilences = "idle_silences";
 inline constexpr std::string_view kSafeStops = "safe_stops";
 inline constexpr std::string_view kResumes = "resumes";
 inline constexpr std::string_view kLastRefusal = "last_refusal";  ///< text
+/// The tube the commands are checked against (0 / 0: none yet) and tube samples refused.
+inline constexpr std::string_view kTubePlanId = "tube_plan_id";
+inline constexpr std::string_view kTubeBoxes = "tube_boxes";
+inline constexpr std::string_view kTubesRefused = "tubes_refused";
+/// The plant's own re-validation of commands (rule b): how many, mean and max CPU cost [us].
+inline constexpr std::string_view kRevalidations = "revalidations";
+inline constexpr std::string_view kRevalidationMeanUs = "revalidation_mean_us";  ///< decimal
+inline constexpr std::string_view kRevalidationMaxUs = "revalidation_max_us";    ///< decimal
 }  // namespace status_key
 
 }  // namespace vtt::plant_node

@@ -32,6 +32,7 @@ class PlantPeer {
     dds::QosProfile command_qos = qos_.at("command");
     command_qos.deadline = std::chrono::milliseconds(100);  // offered: <= the plant's request
     command_.emplace(participant_.create_writer<msg::Command>(kCommandTopic, command_qos));
+    tube_.emplace(participant_.create_writer<msg::Tube>(kTubeTopic, qos_.at("tube")));
     truth_.emplace(participant_.create_reader<msg::StateStamped>(
         kGroundTruthTopic, qos_.at("default"),
         [this](const msg::StateStamped& s, const dds::SampleInfo&) {
@@ -54,6 +55,9 @@ class PlantPeer {
   }
 
   void send(const msg::Command& c) { command_->write(c); }
+  /// Publishes a tube as the planner does (reliable, transient local: a plant that starts later
+  /// still gets it).
+  void send_tube(const msg::Tube& t) { tube_->write(t); }
   /// Deletes the command writer, as a tracker that exits does.
   void drop_command_writer() { command_.reset(); }
 
@@ -101,10 +105,23 @@ class PlantPeer {
   dds::QosProfiles qos_;
   dds::Participant participant_;
   std::optional<dds::Writer<msg::Command>> command_;
+  std::optional<dds::Writer<msg::Tube>> tube_;
   std::optional<dds::Reader<msg::StateStamped>> truth_;
   std::optional<dds::Reader<msg::StateEnclosure>> pose_;
   std::optional<dds::Reader<msg::DiagnosticArray>> status_;
 };
+
+/// One box of 200 m x 200 m x 20 rad: the plant's tube rules refuse nothing that the timing and
+/// bounds tests send (their commands claim x, y in [0, 10], theta in [-4, 4]).
+inline msg::Tube open_tube(std::uint64_t plan_id = 1) {
+  msg::Tube t;
+  t.plan_id = plan_id;
+  t.boxes.resize(1);
+  t.boxes[0].time = {0.0, 1e6};
+  t.boxes[0].state.x = t.boxes[0].state.y = {-100.0, 100.0};
+  t.boxes[0].state.theta = {-10.0, 10.0};
+  return t;
+}
 
 /// A command starting `lead_ms` from now, valid for `horizon_ms`, stamped now, with an
 /// enclosure covering its window (the edge validation requires one).

@@ -96,7 +96,9 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   // a loaded machine neither misses the deadline nor delivers a valid command late.
   auto plant = start_plant(vendor, domain, {"command_deadline_s:=0.3", "max_run_time_s:=120.0"});
   PlantPeer peer(dds::Vendor::kCycloneDds, domain, vendor_xml(), kSource + "/config/qos/vtt.yaml");
-  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.status() && peer.truths().size() > 3; }, 30))
+  peer.send_tube(open_tube());
+  ASSERT_TRUE(PlantPeer::wait_until(
+      [&] { return peer.truths().size() > 3 && peer.count("tube_plan_id") == 1; }, 30))
       << plant->err();
   const Truth start = peer.truths().front();
 
@@ -162,7 +164,9 @@ TEST(PlantProcess, StopsWhenTheOnlyCommandExpires) {
   auto plant = start_plant("cyclonedds", lease.domain(), {"command_deadline_s:=30.0"});
   PlantPeer peer(dds::Vendor::kCycloneDds, lease.domain(), vendor_xml(),
                  kSource + "/config/qos/vtt.yaml");
-  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.status().has_value(); }, 30)) << plant->err();
+  peer.send_tube(open_tube());
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tube_plan_id") == 1; }, 30))
+      << plant->err();
   peer.send(command(1, 0.8, 0.0, 150, 400));
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("safe_stops") == 1; }, 10))
       << plant->err();
@@ -192,7 +196,9 @@ TEST_P(PlantTrackerGone, StopsAtOnceWhenTheTrackerGoesAway) {
   auto plant =
       start_plant(vendor, domain, {"command_deadline_s:=30.0", "max_command_horizon_s:=3.0"});
   PlantPeer peer(dds::Vendor::kCycloneDds, domain, vendor_xml(), kSource + "/config/qos/vtt.yaml");
-  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.status().has_value(); }, 30)) << plant->err();
+  peer.send_tube(open_tube());
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tube_plan_id") == 1; }, 30))
+      << plant->err();
   peer.send(command(1, 0.5, 0.0, 100, 3000));
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.value("state") == "moving"; }, 10));
   const std::int64_t dropped_ns = wall_clock_ns();

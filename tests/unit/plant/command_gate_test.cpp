@@ -15,6 +15,7 @@ namespace {
 using testing::kEpoch;
 using testing::kMs;
 using testing::make_command;
+using testing::wide_tube;
 
 GateLimits limits() {
   GateLimits l;
@@ -24,12 +25,25 @@ GateLimits limits() {
   return l;
 }
 
-std::optional<Refusal> judge(const CommandGate& g, const msg::Command& c, std::int64_t now) {
-  return g.judge(c, now).refusal;
+/// A gate that knows the wide tube (command_helpers.hpp), so the timing and bounds rules alone
+/// decide here; the tube rules have their own tests (tube_check_test.cpp).
+struct Gate : CommandGate {
+  explicit Gate(const GateLimits& l) : CommandGate(l) {
+    install_tube(TubeCheck::prepare(wide_tube()));
+  }
+};
+
+/// The robot at (1, 1) heading up, measured at the epoch, nothing scheduled.
+OwnMotion own() {
+  return {StateBox(Interval(0.98, 1.02), Interval(0.98, 1.02), Interval(1.56, 1.58)), kEpoch, {}};
+}
+
+std::optional<Refusal> judge(CommandGate& g, const msg::Command& c, std::int64_t now) {
+  return g.judge(c, now, own()).refusal;
 }
 
 TEST(CommandGate, AcceptsAValidCommandAndTheStopCommand) {
-  const CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch + 1000 * kMs;
   EXPECT_EQ(judge(g, make_command(1, 0.5, 0.3, now + 20 * kMs, 100 * kMs, now), now), std::nullopt);
   EXPECT_EQ(judge(g, make_command(1, 0.0, 0.0, now + 20 * kMs, 40 * kMs, now), now), std::nullopt);
@@ -39,7 +53,7 @@ TEST(CommandGate, AcceptsAValidCommandAndTheStopCommand) {
 }
 
 TEST(CommandGate, RefusesNonFiniteControls) {
-  const CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -48,18 +62,18 @@ TEST(CommandGate, RefusesNonFiniteControls) {
 }
 
 TEST(CommandGate, RefusesOutOfBoundsControls) {
-  const CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch;
   for (const auto& [v, u] : {std::pair{0.1, 0.0}, std::pair{1.0000001, 0.0}, std::pair{-0.5, 0.0},
                              std::pair{0.5, 1.01}, std::pair{0.5, -2.0}, std::pair{0.0, 1.5}}) {
-    const Verdict verdict = g.judge(make_command(1, v, u, now, 100 * kMs, now), now);
+    const Verdict verdict = g.judge(make_command(1, v, u, now, 100 * kMs, now), now, own());
     EXPECT_EQ(verdict.refusal, Refusal::kOutOfBounds) << v << " " << u;
     EXPECT_NE(verdict.detail.find("outside"), std::string::npos) << verdict.detail;
   }
 }
 
 TEST(CommandGate, RefusesBadHorizons) {
-  const CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch;
   EXPECT_EQ(judge(g, make_command(1, 0.5, 0, now, 0, now), now), Refusal::kBadHorizon);
   EXPECT_EQ(judge(g, make_command(1, 0.5, 0, now, 501 * kMs, now), now), Refusal::kBadHorizon);
@@ -67,7 +81,7 @@ TEST(CommandGate, RefusesBadHorizons) {
 }
 
 TEST(CommandGate, RefusesLateExpiredAndTooEarlyCommands) {
-  const CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch + 5000 * kMs;
   // Started 1 ns ago: late, even though most of its window is ahead.
   EXPECT_EQ(judge(g, make_command(1, 0.5, 0, now - 1, 100 * kMs, now), now), Refusal::kLate);
@@ -84,7 +98,7 @@ TEST(CommandGate, RefusesLateExpiredAndTooEarlyCommands) {
 }
 
 TEST(CommandGate, RefusesReplaysButAcceptsARestartedTracker) {
-  CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch + 1000 * kMs;
   const msg::Command first = make_command(7, 0.5, 0, now + 20 * kMs, 100 * kMs, now);
   g.accept(first);
@@ -99,7 +113,7 @@ TEST(CommandGate, RefusesReplaysButAcceptsARestartedTracker) {
 }
 
 TEST(CommandGate, RefusesCommandsInsideACancelledWindow) {
-  CommandGate g(limits());
+  Gate g(limits());
   const std::int64_t now = kEpoch + 1000 * kMs;
   g.cancel_until(now + 80 * kMs);
   EXPECT_EQ(judge(g, make_command(1, 0.5, 0, now + 79 * kMs, 100 * kMs, now), now),

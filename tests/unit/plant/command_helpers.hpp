@@ -22,6 +22,18 @@ inline msg::Command make_command(std::uint64_t seq, double v, double u, std::int
   return c;
 }
 
+/// A tube of one box far larger than any motion of the timing and bounds tests (and than the
+/// enclosure make_command claims), so that only the rule under test can refuse a command.
+inline msg::Tube wide_tube(std::uint64_t plan_id = 1) {
+  msg::Tube t;
+  t.plan_id = plan_id;
+  msg::TubeBox b;
+  b.time = {0.0, 1e6};
+  b.state = {{-100, 100}, {-100, 100}, {-10, 10}};
+  t.boxes.push_back(b);
+  return t;
+}
+
 /// A round epoch so that test times read easily (2023-11-14 22:13:20 UTC).
 inline constexpr std::int64_t kEpoch = 1'700'000'000'000'000'000;
 inline constexpr std::int64_t kMs = 1'000'000;

@@ -29,6 +29,15 @@ ControllerSettings settings(plant::DisturbanceMode mode = plant::DisturbanceMode
 
 double distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm(); }
 
+/// Ready for commands, as the process is after its first tick: a tube (the wide one, so that the
+/// tube rules refuse nothing here; tube_check_test.cpp tests them) and a first pose measured.
+/// The events of this set-up are dropped.
+void make_ready(PlantController& p) {
+  p.on_tube(testing::wide_tube(), kEpoch);
+  p.measure();
+  p.take_events();
+}
+
 TEST(PlantController, HoldsItsPoseUntilACommandArrives) {
   PlantController p(settings(plant::DisturbanceMode::kUniform), kEpoch);
   p.advance(kEpoch + 3000 * kMs);
@@ -38,6 +47,7 @@ TEST(PlantController, HoldsItsPoseUntilACommandArrives) {
 
 TEST(PlantController, FollowsTheClosedFormFlowInsideTheWindowThenBrakes) {
   PlantController p(settings(), kEpoch);
+  make_ready(p);
   const std::int64_t start = kEpoch + 100 * kMs;
   ASSERT_TRUE(p.on_command(make_command(1, 0.8, 0.5, start, 100 * kMs, kEpoch), kEpoch).accepted());
   p.advance(start);
@@ -61,6 +71,7 @@ TEST(PlantController, DisturbedMotionStaysWithinTheBoundsOfTheDisturbance) {
   // |d| <= 0.02 on the speed: after 1 s at 0.5 m/s straight ahead the distance travelled is in
   // [0.49, 0.51] and, with |e| <= 0.02 rad/s, the heading within 0.02 rad of its start.
   PlantController p(settings(plant::DisturbanceMode::kUniform), kEpoch);
+  make_ready(p);
   for (int k = 0; k < 10; ++k) {
     // Each arrives 10 ms before it starts, while its predecessor still runs: no gap.
     const std::int64_t start = kEpoch + std::int64_t{k} * 100 * kMs;
@@ -79,6 +90,7 @@ TEST(PlantController, DisturbedMotionStaysWithinTheBoundsOfTheDisturbance) {
 
 TEST(PlantController, BrakesAtOnceOnSilenceAndRefusesTheCancelledWindow) {
   PlantController p(settings(), kEpoch);
+  make_ready(p);
   ASSERT_TRUE(
       p.on_command(make_command(1, 0.8, 0.0, kEpoch, 100 * kMs, kEpoch), kEpoch).accepted());
   ASSERT_TRUE(p.on_command(make_command(2, 0.8, 0.0, kEpoch + 20 * kMs, 100 * kMs, kEpoch + kMs),
@@ -109,6 +121,7 @@ TEST(PlantController, BrakesAtOnceOnSilenceAndRefusesTheCancelledWindow) {
 
 TEST(PlantController, SilenceAfterTheStopCommandIsNotAFault) {
   PlantController p(settings(), kEpoch);
+  make_ready(p);
   ASSERT_TRUE(
       p.on_command(make_command(1, 0.8, 0.0, kEpoch, 100 * kMs, kEpoch), kEpoch).accepted());
   ASSERT_TRUE(p.on_command(make_command(2, 0.0, 0.0, kEpoch + 20 * kMs, 40 * kMs, kEpoch + kMs),
@@ -124,6 +137,7 @@ TEST(PlantController, SilenceAfterTheStopCommandIsNotAFault) {
 
 TEST(PlantController, CountsRefusalsByReason) {
   PlantController p(settings(), kEpoch);
+  make_ready(p);
   const std::int64_t now = kEpoch + 1000 * kMs;
   p.on_command(make_command(1, 0.5, 0, now - 10 * kMs, 100 * kMs, now), now);   // late
   p.on_command(make_command(2, 0.5, 0, now - 200 * kMs, 100 * kMs, now), now);  // expired
@@ -143,6 +157,42 @@ TEST(PlantController, CountsRefusalsByReason) {
   EXPECT_EQ(p.true_state(), settings().x0);  // nothing was applied
 }
 
+TEST(PlantController, ACommandBeforeTheTubeWaitsForItUntilItsStart) {
+  PlantController p(settings(), kEpoch);
+  p.measure();
+  // Two commands before any tube: the older one is refused, the newer one waits.
+  EXPECT_EQ(
+      p.on_command(make_command(1, 0.5, 0, kEpoch + 20 * kMs, 100 * kMs, kEpoch), kEpoch).refusal,
+      Refusal::kNoTube);
+  EXPECT_EQ(p.on_command(make_command(2, 0.5, 0, kEpoch + 30 * kMs, 100 * kMs, kEpoch + kMs),
+                         kEpoch + kMs)
+                .refusal,
+            Refusal::kNoTube);
+  EXPECT_EQ(p.counters().refused[static_cast<int>(Refusal::kNoTube)], 1u);
+  EXPECT_EQ(p.counters().accepted, 0u);
+  // The tube arrives before the newer one's start: it is judged by every rule, and applied.
+  p.on_tube(testing::wide_tube(), kEpoch + 10 * kMs);
+  EXPECT_EQ(p.counters().accepted, 1u);
+  EXPECT_EQ(p.counters().refused_total(), 1u);
+  p.advance(kEpoch + 60 * kMs);
+  EXPECT_TRUE(p.commanded());
+  EXPECT_GT(distance(p.true_state(), settings().x0), 0.01);
+
+  // Without a tube until after its start, the waiting command is refused at its start.
+  PlantController q(settings(), kEpoch);
+  q.measure();
+  q.on_command(make_command(1, 0.5, 0, kEpoch + 20 * kMs, 100 * kMs, kEpoch), kEpoch);
+  q.advance(kEpoch + 19 * kMs);
+  EXPECT_EQ(q.counters().refused_total(), 0u);
+  q.advance(kEpoch + 21 * kMs);
+  EXPECT_EQ(q.counters().refused[static_cast<int>(Refusal::kNoTube)], 1u);
+  EXPECT_NE(q.last_refusal().find("no tube received before its start"), std::string::npos);
+  q.on_tube(testing::wide_tube(), kEpoch + 30 * kMs);
+  q.advance(kEpoch + 200 * kMs);
+  EXPECT_EQ(q.true_state(), settings().x0);
+  EXPECT_EQ(q.counters().accepted, 0u);
+}
+
 TEST(PlantController, PoseEnclosureContainsTheTruthButIsNotCentredOnIt) {
   PlantController p(settings(plant::DisturbanceMode::kUniform), kEpoch);
   double largest_offset = 0.0;
@@ -156,10 +206,14 @@ TEST(PlantController, PoseEnclosureContainsTheTruthButIsNotCentredOnIt) {
 }
 
 TEST(PlantController, ReachesTheGoalOnlyWhenBrakedInsideIt) {
+  // The start (1, 1) is not in the goal (its pose enclosure reaches below y = 1.005); 0.1 s at
+  // 0.5 m/s straight up (no disturbance) brings the whole enclosure (half-width 0.02) inside.
   ControllerSettings s = settings();
-  s.goal = StateBox(Interval(0, 2), Interval(0, 2), Interval::entire());
+  s.goal = StateBox(Interval(0, 2), Interval(1.005, 3), Interval::entire());
   PlantController p(s, kEpoch);
-  ASSERT_TRUE(p.on_command(make_command(1, 0.2, 0, kEpoch, 100 * kMs, kEpoch), kEpoch).accepted());
+  make_ready(p);
+  ASSERT_FALSE(p.goal_reached());
+  ASSERT_TRUE(p.on_command(make_command(1, 0.5, 0, kEpoch, 100 * kMs, kEpoch), kEpoch).accepted());
   p.advance(kEpoch + 50 * kMs);
   p.measure();
   EXPECT_FALSE(p.goal_reached());  // inside, but moving

@@ -1,0 +1,202 @@
+// The plant's own check of every command against the tube (tube_check.hpp), with commands built
+// by the core: one from the tracker's own pipeline (accepted), one whose claimed enclosure
+// leaves the tube (rule a), one whose claim is a lie while its controls drive out of the tube
+// (rule b); the prefix under the plant's own schedule; no tube; a new plan id.
+//
+// Mutation sanity: each rule has a test that passes only if that rule refuses (the command it
+// sends passes every other rule), so disabling either rule fails a test here.
+#include "plant/tube_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <numbers>
+
+#include "command_helpers.hpp"
+#include "corridor_tube.hpp"
+#include "planner/plan_messages.hpp"
+#include "plant/command_gate.hpp"
+#include "tracker/tracker_messages.hpp"
+
+namespace vtt::plant_node {
+namespace {
+
+using testing::corridor_spec;
+using testing::kEpoch;
+using testing::kMs;
+
+constexpr double kHalfPi = std::numbers::pi / 2;
+
+Tube corridor(std::uint64_t plan_id = 7) { return testing::corridor(plan_id); }
+
+msg::Tube corridor_message(const Tube& tube) {
+  Scenario scenario;
+  scenario.name = "corridor";
+  return planner_node::tube_message(scenario, tube, time_from_ns(kEpoch), "map");
+}
+
+/// The scenario's bounds, as the plant process sets them (controller_settings).
+GateLimits gate_limits() {
+  GateLimits l;
+  l.controls = {0.2, 1.0, -1.0, 1.0};
+  l.tube.validator.speed_disturbance = 0.02;
+  l.tube.validator.turn_disturbance = 0.02;
+  return l;
+}
+
+/// The tracker process's settings on the same bounds (tracker_loop.cpp: uncertain prefix).
+tracking::TrackerSettings tracker_settings() {
+  tracking::TrackerSettings s;
+  s.feedback.min_speed = 0.2;
+  s.feedback.max_speed = 1.0;
+  s.feedback.max_turn_rate = 1.0;
+  s.validator.speed_disturbance = 0.02;
+  s.validator.turn_disturbance = 0.02;
+  s.uncertain_prefix = true;
+  return s;
+}
+
+/// The plant's pose enclosure at the epoch: around (1, 1) heading up, not centred on it.
+StateBox pose() {
+  return {Interval(0.985, 1.025), Interval(0.99, 1.03), Interval(kHalfPi - 0.012, kHalfPi + 0.008)};
+}
+
+/// The command the tracker's own pipeline computes from pose() at the epoch, starting one control
+/// period later, as the tracker process puts it on the wire.
+msg::Command tracker_command() {
+  const Tube tube = corridor();
+  tracking::Tracker tracker(tracker_settings(), tube, plant::goal_at_end(corridor_spec(), 0.3));
+  const tracking::CycleReport r = tracker.cycle(pose(), 0.0, 0.02);
+  EXPECT_EQ(r.status, tracking::CycleStatus::kTracking) << r.reason;
+  if (!r.command) return {};
+  EXPECT_GT(r.command->v, 0.0);
+  return tracker_node::command_message(*r.command, kEpoch + 20 * kMs, kEpoch + kMs, tube.plan_id,
+                                       "map");
+}
+
+/// A gate that knows the corridor.
+struct Gate : CommandGate {
+  Gate() : CommandGate(gate_limits()) {
+    install_tube(TubeCheck::prepare(corridor_message(corridor())));
+  }
+};
+
+/// Received 2 ms after the pose at the epoch; nothing scheduled (braked until the start).
+constexpr std::int64_t kNow = kEpoch + 2 * kMs;
+const OwnMotion kOwn{pose(), kEpoch, {}};
+
+TEST(TubeCheck, AcceptsTheTrackersOwnCommand) {
+  Gate g;
+  const msg::Command c = tracker_command();
+  ASSERT_FALSE(c.enclosure.empty());
+  const Verdict v = g.judge(c, kNow, kOwn);
+  EXPECT_TRUE(v.accepted()) << to_string(*v.refusal) << ": " << v.detail;
+  EXPECT_EQ(g.tube().cost().count, 1u);  // rule (b) ran
+  // The tracker's stop command from the same pose passes too.
+  msg::Command stop = c;
+  stop.v = 0.0;
+  stop.u = 0.0;
+  EXPECT_TRUE(g.judge(stop, kNow, kOwn).accepted());
+}
+
+TEST(TubeCheck, RuleA_RefusesAClaimedEnclosureOutsideTheTube) {
+  Gate g;
+  msg::Command c = tracker_command();
+  ASSERT_GE(c.enclosure.size(), 3u);
+  // The controls are the tracker's (rule b alone would accept them); one claimed step lies
+  // 0.3 m to the right, partly outside the corridor (x in [0.75, 1.25]).
+  c.enclosure[2].box.x.lower += 0.3;
+  c.enclosure[2].box.x.upper += 0.3;
+  const Verdict v = g.judge(c, kNow, kOwn);
+  ASSERT_EQ(v.refusal, Refusal::kClaimOutsideTube) << v.detail;
+  EXPECT_NE(v.detail.find("claimed enclosure step 2"), std::string::npos) << v.detail;
+  EXPECT_NE(v.detail.find("of plan 7"), std::string::npos) << v.detail;
+  EXPECT_EQ(g.tube().cost().count, 0u);  // refused before the re-validation
+}
+
+TEST(TubeCheck, RuleB_RefusesControlsThatLeaveTheTubeWhateverTheClaim) {
+  Gate g;
+  msg::Command c = tracker_command();
+  // The claim is the honest command's enclosure (inside the tube), stretched over a longer
+  // horizon; the controls turn at the full rate: the heading leaves [pi/2 - 0.15, pi/2 + 0.15]
+  // within 0.15 s.
+  c.u = 1.0;
+  c.v = 1.0;
+  c.horizon = duration_from_ns(300 * kMs);
+  c.enclosure.back().time.upper = 0.3 + 1e-6;
+  const Verdict v = g.judge(c, kNow, kOwn);
+  ASSERT_EQ(v.refusal, Refusal::kNotRevalidated) << v.detail;
+  EXPECT_NE(v.detail.find("the command (v 1 m/s, u 1 rad/s"), std::string::npos) << v.detail;
+  EXPECT_NE(v.detail.find("leaves the tube"), std::string::npos) << v.detail;
+  // A smaller turn rate is still too much for the whole horizon.
+  c.u = -0.7;
+  EXPECT_EQ(g.judge(c, kNow, kOwn).refusal, Refusal::kNotRevalidated);
+}
+
+TEST(TubeCheck, RuleB_SimulatesThePlantsOwnScheduleUntilTheStart) {
+  Gate g;
+  const msg::Command c = tracker_command();
+  // A command of the plant's own schedule, in force until 20 ms after the start of c, turns at
+  // the full rate from the pose's time: by the start (20 ms) the heading is 0.02 rad off, fine;
+  // but one in force for 0.3 s before the start drives out of the corridor.
+  const std::int64_t start = to_ns(c.start);
+  const ScheduledControl mild{kEpoch, start + 20 * kMs, 0.5, 1.0};
+  EXPECT_TRUE(g.judge(c, kNow, {pose(), kEpoch, std::span(&mild, 1)}).accepted());
+  msg::Command late = c;
+  late.start = time_from_ns(start + 300 * kMs);
+  const ScheduledControl hard{kEpoch, start + 400 * kMs, 1.0, 1.0};
+  const Verdict v = g.judge(late, kNow, {pose(), kEpoch, std::span(&hard, 1)});
+  ASSERT_EQ(v.refusal, Refusal::kNotRevalidated) << v.detail;
+  EXPECT_NE(v.detail.find("a scheduled command"), std::string::npos) << v.detail;
+  // A scheduled control that starts at the command's start is superseded by it: irrelevant.
+  const ScheduledControl superseded{start, start + 400 * kMs, 1.0, 1.0};
+  EXPECT_TRUE(g.judge(c, kNow, {pose(), kEpoch, std::span(&superseded, 1)}).accepted());
+}
+
+TEST(TubeCheck, RefusesEverythingWithoutATubeOrAPose) {
+  CommandGate g(gate_limits());
+  const msg::Command c = tracker_command();
+  const Verdict v = g.judge(c, kNow, kOwn);
+  EXPECT_EQ(v.refusal, Refusal::kNoTube);
+  EXPECT_EQ(to_string(*v.refusal), "no_tube");
+  g.install_tube(TubeCheck::prepare(corridor_message(corridor())));
+  EXPECT_EQ(g.judge(c, kNow, {std::nullopt, 0, {}}).refusal, Refusal::kNotRevalidated);
+  // The plant's own pose outside every box: nothing can be proved.
+  StateBox away = pose();
+  away(0) = Interval(3.0, 3.04);
+  const Verdict lost = g.judge(c, kNow, {away, kEpoch, {}});
+  EXPECT_EQ(lost.refusal, Refusal::kNotRevalidated);
+  EXPECT_NE(lost.detail.find("in no box of tube"), std::string::npos) << lost.detail;
+}
+
+TEST(TubeCheck, SwitchesCleanlyToANewPlanAndRefusesMalformedTubes) {
+  Gate g;
+  const msg::Command c = tracker_command();
+  ASSERT_TRUE(g.judge(c, kNow, kOwn).accepted());
+  // Plan 8: the same corridor 4 m to the right. The robot is not in it: refused from now on.
+  plant::PolylineTubeSpec right = corridor_spec();
+  right.waypoints = {{5.0, 0.5}, {5.0, 9.0}};
+  Tube moved = plant::make_polyline_tube(right);
+  moved.plan_id = 8;
+  const std::string boxes = std::to_string(moved.boxes.size()) + " boxes";
+  EXPECT_EQ(g.install_tube(TubeCheck::prepare(corridor_message(moved))),
+            "tube 8: " + boxes + " (replaces plan 7)");
+  EXPECT_EQ(g.tube().plan_id(), 8u);
+  EXPECT_FALSE(g.judge(c, kNow, kOwn).accepted());
+  // A tube with a NaN bound (the transport drops such samples; the check does not rely on it).
+  msg::Tube bad = corridor_message(corridor(9));
+  bad.boxes[3].state.y.upper = std::numeric_limits<double>::quiet_NaN();
+  const std::string line = g.install_tube(TubeCheck::prepare(bad));
+  EXPECT_NE(line.find("refused tube 9 (keeping plan 8): box 3"), std::string::npos) << line;
+  EXPECT_EQ(g.tube().tubes_refused(), 1u);
+  EXPECT_EQ(g.tube().plan_id(), 8u);
+  // Plan 10, the corridor again: the locator searches the whole new tube, commands pass again.
+  EXPECT_EQ(g.install_tube(TubeCheck::prepare(corridor_message(corridor(10)))),
+            "tube 10: " + boxes + " (replaces plan 8)");
+  EXPECT_TRUE(g.judge(c, kNow, kOwn).accepted());
+  EXPECT_EQ(g.install_tube(TubeCheck::prepare(corridor_message(corridor(10)))),
+            "tube 10 again: kept");
+}
+
+}  // namespace
+}  // namespace vtt::plant_node
