@@ -8,6 +8,7 @@
 
 #include "demo_monitor/run_summary.hpp"
 #include "plant/ros_time.hpp"
+#include "truth_motion.hpp"
 
 namespace vtt::faults {
 
@@ -82,6 +83,17 @@ bool FaultRun::wait_moving(double robot_s, double timeout_s) {
         const demo::RunRecord r = monitor_.snapshot();
         return r.first_motion_ns > 0 &&
                seconds_between(r.first_motion_ns, r.last_truth_ns) >= robot_s;
+      },
+      timeout_s);
+}
+
+bool FaultRun::wait_speed(double speed, double timeout_s) {
+  return wait_until(
+      [&] {
+        const std::vector<demo::TruthSample> truth = by_stamp(monitor_.snapshot().truth);
+        if (truth.empty()) return false;
+        const std::int64_t last = truth.back().stamp_ns;
+        return max_speed(truth, last - 100'000'000, last) > speed;
       },
       timeout_s);
 }

@@ -52,6 +52,9 @@ class FaultRun {
   bool wait_until(const std::function<bool()>& done, double timeout_s);
   /// Waits until the robot has moved for `robot_s` seconds of ground truth.
   bool wait_moving(double robot_s, double timeout_s = 90);
+  /// Waits until the robot moves faster than `speed` [m/s] over the newest 0.1 s of ground
+  /// truth (a fault is injected into a moving robot, not into one a fallback stopped).
+  bool wait_speed(double speed, double timeout_s = 30);
   /// The pid of node `label` ("tracker-2") at its `nth` start, waiting up to `timeout_s` for the
   /// launcher to report it; -1 on timeout.
   pid_t pid_of(const std::string& label, int nth = 1, double timeout_s = 30);

@@ -57,6 +57,7 @@ TEST_P(TrackerKilled, PlantStopsInsideTheTubeAndTheRespawnedTrackerReachesTheGoa
   ASSERT_TRUE(run.wait_moving(6.0)) << run.context();
   const pid_t tracker = run.pid_of("tracker-2");
   ASSERT_GT(tracker, 0) << run.context();
+  ASSERT_TRUE(run.wait_speed(kMovingSpeed)) << run.context();
   const std::int64_t kill_ns = now_ns();
   ASSERT_EQ(::kill(tracker, SIGKILL), 0);
   const pid_t respawned = run.pid_of("tracker-2", 2, 30);
@@ -66,7 +67,8 @@ TEST_P(TrackerKilled, PlantStopsInsideTheTubeAndTheRespawnedTrackerReachesTheGoa
 
   const std::vector<demo::TruthSample> truth = by_stamp(run.monitor().snapshot().truth);
   const double speed_before = max_speed(truth, kill_ns - 200'000'000, kill_ns);
-  EXPECT_GT(speed_before, kMovingSpeed) << "not moving when the tracker was killed";
+  EXPECT_GT(speed_before, kMovingSpeed) << "not moving when the tracker was killed\n"
+                                        << run.context();
   // The respawned tracker cannot command before it exists: until then the robot must be still.
   const auto stop = still_from(truth, kill_ns, respawn_seen_ns - 300'000'000);
   ASSERT_TRUE(stop.has_value()) << "the robot never stopped after the tracker died\n"
@@ -117,6 +119,7 @@ TEST(TrackerStalled, SafeStopThenResumeAndStaleCommandsAreRefused) {
       << run.probe().command_readers() << " command readers matched";
   const pid_t tracker = run.pid_of("tracker-2");
   ASSERT_GT(tracker, 0);
+  ASSERT_TRUE(run.wait_speed(kMovingSpeed)) << run.context();
   const std::vector<SeenCommand> before = run.probe().commands();
   ASSERT_GE(before.size(), kStale);
   const std::int64_t stop_ns = now_ns();
@@ -139,7 +142,7 @@ TEST(TrackerStalled, SafeStopThenResumeAndStaleCommandsAreRefused) {
 
   const std::vector<demo::TruthSample> truth = by_stamp(run.monitor().snapshot().truth);
   const double speed_before = max_speed(truth, stop_ns - 200'000'000, stop_ns);
-  EXPECT_GT(speed_before, kMovingSpeed);
+  EXPECT_GT(speed_before, kMovingSpeed) << run.context();
   const auto still = still_from(truth, stop_ns, cont_ns);
   ASSERT_TRUE(still.has_value()) << "still moving at SIGCONT\n" << run.context();
   EXPECT_LE(seconds_between(stop_ns, *still), kStopBoundS) << run.context();
