@@ -26,7 +26,10 @@ proved, by validated integration with every disturbance of the scenario's bounds
 robot inside the tube until its horizon ends (the plant brakes then); falls back to shorter
 horizons, another endpoint, then a validated stop. Publishes the reference point, spline and
 validated enclosure on /vtt/tracker/markers and its counters on /diagnostics. Stops commanding
-when poses stop (and says so); a new tube is taken only if the robot is inside it.
+when poses stop (and says so); a new tube is taken only if the robot is inside it. A tube that is
+malformed, in another frame, without its start in its first box, or with a box outside the
+scenario's workspace or meeting one of its obstacles is refused (log line and /diagnostics keys
+tubes_refused_at_intake, last_tube_intake_refusal) and the tube in use is kept.
 
 Usage: vtt_tracker [--scenario FILE] [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                    [--ros-args --params-file config/tracker.yaml -p name:=value -r from:=to ...]
