@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -29,9 +30,16 @@ std::string compare(const YAML::Node& echo, const YAML::Node& want, const std::s
     for (auto w = want.begin(); w != want.end(); ++w, ++e) {
       const auto key = w->first.as<std::string>();
       if (e->first.as<std::string>() != key) {
-        return path + ": field " + e->first.as<std::string>() + " where " + key + " was expected";
+        std::string d = path;
+        return d.append(": field ")
+            .append(e->first.as<std::string>())
+            .append(" where ")
+            .append(key)
+            .append(" was expected");
       }
-      if (auto d = compare(e->second, w->second, path + "." + key); !d.empty()) return d;
+      std::string child = path;
+      child.append(".").append(key);
+      if (auto d = compare(e->second, w->second, child); !d.empty()) return d;
     }
     return {};
   }
@@ -69,13 +77,18 @@ std::string compare(const YAML::Node& echo, const YAML::Node& want, const std::s
 std::vector<std::string> dds_args(const std::string& vendor, int domain) {
   return {"--dds",        vendor,
           "--domain",     std::to_string(domain),
-          "--dds-config", VTT_SOURCE_DIR "/config/dds/loopback.{vendor}.xml"};
+          "--dds-config", std::string(VTT_SOURCE_DIR) + "/config/dds/loopback.{vendor}.xml"};
 }
 
 std::vector<std::string> run(const std::string& program, const std::vector<std::string>& args,
                              int& status, std::chrono::seconds timeout) {
   ProbeProcess p(program, args);
-  const auto s = p.wait_exit(timeout);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  // The exit can be seen before the reader thread has drained the pipe (a loaded machine):
+  // wait for the end of the output first. No text line holds a NUL, so this returns at EOF.
+  p.wait_for_line(std::string(1, '\0'), timeout);
+  const auto s = p.wait_exit(std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::max(until - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration{})));
   status = s.value_or(-1);
   return p.lines();
 }
