@@ -1,12 +1,15 @@
 // vtt_bench_latency: pose-to-command latency of the running system per DDS vendor mix, with a
 // plain ping-pong over vtt::dds and Cyclone's ddsperf side by side (see --help, BENCHMARKS.md).
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -35,7 +38,9 @@ constexpr double kMaxRobotSpeed = 0.7;  // max_reference_speed 0.6 m/s + disturb
 constexpr double kTargetSlackUs = 50.0;
 // Enclosure steps of the tracker's commands with config/tracker.yaml (horizon 0.1 s in 0.02 s
 // integration steps): sizes ddsperf's samples, which run before the mixes measure the real size.
-constexpr std::size_t kExpectedSteps = 5;  // issue 7: tracker compute + 50 us over ping-pong
+constexpr std::size_t kExpectedSteps = 5;
+constexpr int kRtPriority = 10;  // --rt: SCHED_FIFO, above every SCHED_OTHER process  // issue 7:
+                                 // tracker compute + 50 us over ping-pong
 
 std::optional<double> quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nullopt;
@@ -65,6 +70,7 @@ struct MixResult {
   VendorMix mix;
   PeerResult tracker;
   PeerResult pingpong;
+  PeerResult pingpong_poll;  ///< the echo polling every 1 ms, as the tracker's loop
   bool ok = false;
   std::string error;
   long tracker_hwm_kb = -1, tracker_rss_first_kb = -1, tracker_rss_last_kb = -1;
@@ -177,22 +183,33 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
   r.ok = true;
 }
 
-void measure_pingpong(const LatencyOptions& o, MixResult& r) {
+/// The echo process for the ping-pong; poll_ms as in run_echo.
+ChildProcess start_echo(const LatencyOptions& o, const MixResult& r, int poll_ms) {
   const std::size_t steps = std::max<std::size_t>(r.tracker.enclosure_steps, 1);
-  ChildProcess echo(
-      {self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain", std::to_string(o.domain),
-       "--steps", std::to_string(steps), "--source-dir", o.source_dir},
-      {}, temp_log_path(r.mix.name + ".echo"));
+  return {{self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain", std::to_string(o.domain),
+           "--steps", std::to_string(steps), "--poll-ms", std::to_string(poll_ms), "--source-dir",
+           o.source_dir},
+          {},
+          temp_log_path(r.mix.name + ".echo" + std::to_string(poll_ms))};
+}
+
+/// The plain ping-pong (echo answering from the callback), then the same with the echo polling
+/// every millisecond like the tracker's loop. One plant peer for both: a third Fast DDS
+/// participant in one process would grow it by ~500 MB (see run_bench).
+void measure_pingpong(const LatencyOptions& o, MixResult& r) {
   PlantPeer peer(peer_settings(o, r.mix.plant, false));
-  if (!peer.wait_for_answer(60)) {
-    r.error = "no answer from the echo within 60 s; its log " + echo.log_path() + ":\n" +
-              echo.log_tail(15);
-    r.ok = false;
-    return;
+  for (const int poll_ms : {0, 1}) {
+    ChildProcess echo = start_echo(o, r, poll_ms);
+    if (!peer.wait_for_answer(60)) {
+      r.error = "no answer from the echo within 60 s; its log " + echo.log_path() + ":\n" +
+                echo.log_tail(15);
+      r.ok = false;
+      return;
+    }
+    (poll_ms == 0 ? r.pingpong : r.pingpong_poll) = peer.run(0.5, o.pingpong_s, {});
+    r.echo_hwm_kb = std::max(r.echo_hwm_kb, proc_status_kb(echo.pid(), "VmHWM:"));
+    echo.stop(seconds(5));
   }
-  r.pingpong = peer.run(0.5, o.pingpong_s, {});
-  r.echo_hwm_kb = proc_status_kb(echo.pid(), "VmHWM:");
-  echo.stop(seconds(5));
 }
 
 MixResult run_mix(const LatencyOptions& o, const VendorMix& mix) {
@@ -237,6 +254,9 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"ddsperf_median_us\":" << json_number(o.ddsperf_us) << ",\"deadline_misses\":" << v.misses
     << ",\"pingpong_p99_us\":" << json_number(v.pp_p99)
     << ",\"pingpong_samples\":" << r.pingpong.latency_us.size()
+    << ",\"pingpong_poll1ms_median_us\":" << json_number(quantile(r.pingpong_poll.latency_us, 0.5))
+    << ",\"pingpong_poll1ms_p99_us\":" << json_number(quantile(r.pingpong_poll.latency_us, 0.99))
+    << ",\"longest_miss_run\":" << t.longest_miss_run
     << ",\"pingpong_deadline_misses\":" << r.pingpong.misses
     << ",\"tracker_cycle_median_us\":" << json_number(v.cycle_median)
     << ",\"tracker_cycle_p99_us\":" << json_number(v.cycle_p99)
@@ -268,6 +288,8 @@ void print_human(const LatencyOptions& o, const MixResult& r) {
       json_number(o.ddsperf_us).c_str(), json_number(v.cycle_median).c_str(),
       json_number(v.added).c_str(), static_cast<unsigned long long>(v.misses),
       v.met ? "target met" : "target NOT met");
+  std::printf("%-16s ping-pong with the echo polling every 1 ms (as the tracker): median %s us\n",
+              "", json_number(quantile(r.pingpong_poll.latency_us, 0.5)).c_str());
   std::printf("%-16s RSS peak kB: tracker %ld (growth %ld), echo %ld, bench %ld\n", "",
               r.tracker_hwm_kb, r.tracker_rss_last_kb - r.tracker_rss_first_kb, r.echo_hwm_kb,
               r.bench_hwm_kb);
@@ -310,6 +332,7 @@ std::vector<std::string> single_mix_argv(const LatencyOptions& o, const VendorMi
       (perf.median_us ? std::to_string(*perf.median_us) : "-") + "/" + std::to_string(bytes)};
   if (o.json) a.emplace_back("--json");
   if (o.load) a.emplace_back("--load");  // in the child: only reported, the load runs here
+  if (o.rt) a.emplace_back("--rt");      // in the child: only reported, inherited from here
   return a;
 }
 
@@ -322,6 +345,16 @@ int run_bench(const LatencyOptions& o) {
     load.emplace(std::vector<std::string>{self_exe(), "--busy"}, std::vector<std::string>{},
                  temp_log_path("load"));
     std::cerr << "load: busy-loop process " << load->pid() << "\n";
+  }
+  if (o.rt) {
+    // After the load has started, so that it stays SCHED_OTHER; every later child inherits it.
+    sched_param p{};
+    p.sched_priority = kRtPriority;
+    if (::sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+      throw std::runtime_error(std::string("--rt: sched_setscheduler(SCHED_FIFO): ") +
+                               std::strerror(errno) + " (needs root or CAP_SYS_NICE)");
+    }
+    std::cerr << "rt: SCHED_FIFO priority " << kRtPriority << " for every benchmark process\n";
   }
   DdsperfResult perf;
   const std::size_t bytes = command_bytes(kExpectedSteps);
@@ -351,7 +384,7 @@ int run_bench(const LatencyOptions& o) {
 int run_echo_mode(const LatencyOptions& o) {
   dds::ParticipantOptions p = participant(o, o.vendor);
   p.node_name = "echo";
-  return run_echo(p, o.source_dir + "/config/qos/vtt.yaml", kPeriodS, o.steps, g_stop);
+  return run_echo(p, o.source_dir + "/config/qos/vtt.yaml", kPeriodS, o.steps, o.poll_ms, g_stop);
 }
 
 int run_busy() {

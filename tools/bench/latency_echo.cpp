@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include "dds/transport/participant.hpp"
@@ -11,7 +13,7 @@
 namespace vtt::bench {
 
 int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_file,
-             double period_s, std::size_t steps, const std::atomic<bool>& stop) {
+             double period_s, std::size_t steps, int poll_ms, const std::atomic<bool>& stop) {
   const dds::QosProfiles qos = dds::load_qos_profiles(qos_file);
   const std::int64_t period_ns = plant_node::seconds_to_ns(period_s);
   dds::QosProfile command_qos = qos.at("command");
@@ -29,17 +31,41 @@ int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_
     const double t1 = k + 1 == n ? 10 * period_s + 1e-6 : static_cast<double>(k + 1) * dt;
     reply.enclosure.push_back({{t, t1}, {{0, 0.1}, {0, 0.1}, {-0.1, 0.1}}});
   }
+  auto answer = [&](const msg::StateEnclosure& m) {
+    reply.header.stamp = plant_node::time_from_ns(plant_node::wall_clock_ns());
+    reply.seq = m.seq;
+    reply.start = plant_node::time_from_ns(plant_node::to_ns(m.header.stamp) + period_ns);
+    command.write(reply);
+  };
+  std::mutex mutex;
+  std::optional<msg::StateEnclosure> newest;  // poll mode: the callback only stores the pose
   auto pose = p.create_reader<msg::StateEnclosure>(
       "/vtt/pose", qos.at("pose"), [&](const msg::StateEnclosure& m, const dds::SampleInfo&) {
-        // Only this reader's callbacks touch `reply`, and they never overlap (events.hpp).
-        reply.header.stamp = plant_node::time_from_ns(plant_node::wall_clock_ns());
-        reply.seq = m.seq;
-        reply.start = plant_node::time_from_ns(plant_node::to_ns(m.header.stamp) + period_ns);
-        command.write(reply);
+        if (poll_ms <= 0) {
+          answer(m);  // only this reader's callbacks touch `reply`; they never overlap
+          return;
+        }
+        const std::lock_guard lock(mutex);
+        newest = m;
       });
-  std::printf("echo ready: %zu enclosure steps\n", n);
+  std::printf("echo ready: %zu enclosure steps, %s\n", n,
+              poll_ms > 0 ? "answering from a loop that polls every poll_ms"
+                          : "answering from the reader callback");
   std::fflush(stdout);
-  while (!stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!stop.load()) {
+    if (poll_ms <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
+    std::optional<msg::StateEnclosure> m;
+    {
+      const std::lock_guard lock(mutex);
+      m.swap(newest);
+    }
+    if (m) answer(*m);
+    // The tracker's run loop (components/tracker/tracker_node.cpp) sleeps 1 ms between polls.
+    std::this_thread::sleep_for(std::chrono::milliseconds(poll_ms));
+  }
   return 0;
 }
 

@@ -11,8 +11,11 @@
 
 namespace vtt::bench {
 
-/// Runs until `stop`; 0 on a clean stop. Throws std::runtime_error when DDS refuses.
+/// Runs until `stop`; 0 on a clean stop. poll_ms > 0: the callback only stores the newest pose
+/// and a loop answers it, sleeping poll_ms between polls, as the tracker's run loop does (to
+/// tell the polling's share of the tracker's latency from the transport's). Throws
+/// std::runtime_error when DDS refuses.
 int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_file,
-             double period_s, std::size_t steps, const std::atomic<bool>& stop);
+             double period_s, std::size_t steps, int poll_ms, const std::atomic<bool>& stop);
 
 }  // namespace vtt::bench

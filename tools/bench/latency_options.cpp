@@ -39,6 +39,9 @@ Options:
   --ddsperf-s S      seconds of ddsperf ping/pong, once per run (default 8; 0 skips it)
   --load             start a busy-loop process that keeps the other core loaded
   --soak             the 5-minute run: --duration-s 300 --load
+  --rt               run the tracker, the plant peer, the echo and ddsperf under SCHED_FIFO
+                     priority 10 (root or CAP_SYS_NICE), as a control loop would be deployed;
+                     the load process stays SCHED_OTHER
   --domain N         DDS domain of every process (default 189)
   --tracker PATH     vtt_tracker executable (default: the one built with this benchmark)
   --source-dir DIR   read config/ (vendor XML, QoS, tracker.yaml, scenario) from DIR
@@ -109,6 +112,8 @@ LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool&
       o.json = true;
     } else if (a == "--load") {
       o.load = true;
+    } else if (a == "--rt") {
+      o.rt = true;
     } else if (a == "--soak") {
       o.duration_s = 300;
       o.load = true;
@@ -152,6 +157,8 @@ LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool&
       o.mode = Mode::kBusy;
     } else if (a == "--vendor") {
       o.vendor = value();
+    } else if (a == "--poll-ms") {
+      o.poll_ms = static_cast<int>(positive(a, value(), true));
     } else if (a == "--steps") {
       o.steps = static_cast<std::size_t>(positive(a, value(), false));
     } else {

@@ -20,6 +20,7 @@ struct LatencyOptions {
   Mode mode = Mode::kBench;
   bool json = false;
   bool load = false;       ///< a busy-loop process keeps the other core loaded
+  bool rt = false;         ///< every benchmark process under SCHED_FIFO (not the load)
   double duration_s = 12;  ///< measured window per mix (tracker)
   double warmup_s = 2;     ///< not counted: discovery tail, the robot starting
   double pingpong_s = 5;   ///< measured window of the plain ping-pong per mix
@@ -35,6 +36,7 @@ struct LatencyOptions {
   // --echo mode
   std::string vendor;
   std::size_t steps = 1;
+  int poll_ms = 0;
 };
 
 extern const char* const kLatencyUsage;

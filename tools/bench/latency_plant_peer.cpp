@@ -1,5 +1,6 @@
 #include "latency_plant_peer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -94,11 +95,15 @@ void PlantPeer::send_pose(bool counted) {
     m.box = {wire(b(0)), wire(b(1)), wire(b(2))};
     // Poses older than a second will not be answered any more: a miss if counted.
     for (auto it = pending_.begin(); it != pending_.end() && it->first < now - 1'000'000'000;) {
-      if (it->second.counted) ++result_.misses;
+      settle(it->second, true);
       it = pending_.erase(it);
     }
-    pending_[now] = {steady_ns(), counted};
-    if (counted) ++result_.poses;
+    std::int64_t index = -1;
+    if (counted) {
+      index = static_cast<std::int64_t>(result_.poses++);
+      missed_.push_back(0);
+    }
+    pending_[now] = {steady_ns(), index};
   }
   pose_.write(m);
 }
@@ -120,15 +125,21 @@ void PlantPeer::on_command(const msg::Command& c) {
     return;
   }
   ++answers_;
-  if (it->second.counted) {
+  if (it->second.index >= 0) {
     result_.latency_us.push_back(static_cast<double>(received - it->second.sent_steady_ns) * 1e-3);
-    if (received_wall < start) {
-      ++result_.answered;
-    } else {
-      ++result_.misses;
-    }
   }
+  settle(it->second, received_wall >= start);
   pending_.erase(it);
+}
+
+void PlantPeer::settle(const Pending& p, bool miss) {
+  if (p.index < 0) return;
+  if (miss) {
+    ++result_.misses;
+    missed_.at(static_cast<std::size_t>(p.index)) = 1;
+  } else {
+    ++result_.answered;
+  }
 }
 
 void PlantPeer::on_status(const msg::DiagnosticArray& a) {
@@ -142,6 +153,11 @@ void PlantPeer::on_status(const msg::DiagnosticArray& a) {
 }
 
 bool PlantPeer::wait_for_answer(double timeout_s) {
+  std::uint64_t before = 0;
+  {
+    const std::lock_guard lock(mutex_);
+    before = answers_;
+  }
   const auto period = std::chrono::nanoseconds(period_ns_);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   auto next = std::chrono::steady_clock::now();
@@ -150,13 +166,18 @@ bool PlantPeer::wait_for_answer(double timeout_s) {
     next += period;
     std::this_thread::sleep_until(next);
     const std::lock_guard lock(mutex_);
-    if (answers_ > 0) return true;
+    if (answers_ > before) return true;
   }
   return false;
 }
 
 PeerResult PlantPeer::run(double warmup_s, double duration_s,
                           const std::function<void(double)>& each_second) {
+  {
+    const std::lock_guard lock(mutex_);
+    result_ = {};
+    missed_.clear();
+  }
   const auto period = std::chrono::nanoseconds(period_ns_);
   const auto start = std::chrono::steady_clock::now();
   const auto measure_from = start + std::chrono::duration<double>(warmup_s);
@@ -186,10 +207,13 @@ PeerResult PlantPeer::run(double warmup_s, double duration_s,
   std::this_thread::sleep_for(5 * period);  // the last answers
   const std::lock_guard lock(mutex_);
   counting_ = false;
-  for (const auto& [stamp, p] : pending_) {
-    if (p.counted) ++result_.misses;
-  }
+  for (const auto& [stamp, p] : pending_) settle(p, true);
   pending_.clear();
+  std::uint64_t run = 0;
+  for (const char m : missed_) {
+    run = m != 0 ? run + 1 : 0;
+    result_.longest_miss_run = std::max(result_.longest_miss_run, run);
+  }
   result_.distance_m = plant_.state()(0);
   return result_;
 }

@@ -49,6 +49,7 @@ struct PeerResult {
   std::vector<double> tracker_cycle_us;  ///< the tracker's last_cycle_us, per status message
   std::size_t enclosure_steps = 0;       ///< of the last command (sizes the ping-pong)
   double distance_m = 0;                 ///< robot's x at the end (simulate)
+  std::uint64_t longest_miss_run = 0;    ///< most consecutive missed poses (a stall vs jitter)
 };
 
 class PlantPeer {
@@ -60,10 +61,11 @@ class PlantPeer {
   PlantPeer(const PlantPeer&) = delete;
   PlantPeer& operator=(const PlantPeer&) = delete;
 
-  /// Sends poses until a command comes back or `timeout_s` passes; true if one came.
+  /// Sends poses until a (new) command comes back or `timeout_s` passes; true if one came.
   bool wait_for_answer(double timeout_s);
   /// Sends poses for warmup_s (not counted), then measures for duration_s; `each_second` is
-  /// called about once a second of the measured window with the elapsed seconds.
+  /// called about once a second of the measured window with the elapsed seconds. Each run
+  /// starts its counts afresh.
   PeerResult run(double warmup_s, double duration_s,
                  const std::function<void(double)>& each_second);
 
@@ -82,10 +84,12 @@ class PlantPeer {
   std::uint64_t seq_ = 0;
   struct Pending {
     std::int64_t sent_steady_ns;
-    bool counted;
+    std::int64_t index;  // among the counted poses; -1: not counted
   };
+  void settle(const Pending& p, bool miss);  // counts a counted pose's outcome
   std::map<std::int64_t, Pending> pending_;  // by pose stamp [ns since the Unix epoch]
   PeerResult result_;
+  std::vector<char> missed_;   // per counted pose, in send order
   std::uint64_t answers_ = 0;  // all answered poses, counted or not
   bool counting_ = false;
   dds::QosProfiles qos_;
