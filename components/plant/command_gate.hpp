@@ -82,8 +82,14 @@ class CommandGate {
   /// knows of its own motion (rule b). Changes no sequence or cancellation state (only the tube
   /// locator's position and the cost figures).
   Verdict judge(const msg::Command& c, std::int64_t now_ns, const OwnMotion& own);
-  /// A tube to check the commands against (TubeCheck::install); returns a log line.
-  std::string install_tube(PreparedTube tube) { return tube_.install(std::move(tube)); }
+  /// A tube sample converted and checked (TubeCheck::prepare: reads only the settings, so it
+  /// may run concurrently with the other calls).
+  PreparedTube prepare_tube(const msg::Tube& tube) const { return tube_.prepare(tube); }
+  /// A tube to check the commands against, given the plant's own latest pose
+  /// (TubeCheck::install); returns a log line.
+  std::string install_tube(PreparedTube tube, const std::optional<StateBox>& own_pose) {
+    return tube_.install(std::move(tube), own_pose);
+  }
   /// A malformed tube sample (TubeCheck::on_malformed_tube); returns a log line.
   std::string refuse_tube(const std::string& reason) { return tube_.on_malformed_tube(reason); }
   /// Records `c` as accepted (the sequence check compares with it from now on).

@@ -187,7 +187,7 @@ void PlantController::drop_stale_awaiting() {
 void PlantController::on_tube(PreparedTube tube, std::int64_t now_ns) {
   advance(now_ns);
   const std::uint64_t refused = gate_.tube().tubes_refused();
-  const std::string line = gate_.install_tube(std::move(tube));
+  const std::string line = gate_.install_tube(std::move(tube), pose_);
   event(gate_.tube().tubes_refused() > refused, line);
   if (awaiting_tube_ && gate_.tube().has_tube()) {
     const msg::Command c = *std::exchange(awaiting_tube_, std::nullopt);

@@ -75,9 +75,9 @@ class PlantController {
   /// (CommandGate, tube_check.hpp); logged as an event.
   /// Received at now_ns (advances there first).
   void on_tube(PreparedTube tube, std::int64_t now_ns);
-  void on_tube(const msg::Tube& tube, std::int64_t now_ns) {
-    on_tube(TubeCheck::prepare(tube), now_ns);
-  }
+  void on_tube(const msg::Tube& tube, std::int64_t now_ns) { on_tube(prepare_tube(tube), now_ns); }
+  /// CommandGate::prepare_tube (may run concurrently with the other calls).
+  PreparedTube prepare_tube(const msg::Tube& tube) const { return gate_.prepare_tube(tube); }
   /// A tube sample the transport's edge validation dropped: refused, the tube kept.
   void on_malformed_tube(const std::string& reason);
   /// A command the transport's edge validation dropped (the reason names the field): counted as

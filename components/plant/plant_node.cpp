@@ -123,7 +123,8 @@ void PlantNode::subscribe_tube(const config::NodeIdentity& identity) {
   tube_.emplace(participant_.create_reader<msg::Tube>(
       identity.dds_topic(kTubeTopic), qos_.at("tube"),
       [this](const msg::Tube& t, const dds::SampleInfo&) {
-        PreparedTube prepared = TubeCheck::prepare(t);
+        // Outside the lock: only the controller's settings are read (a tube may be large).
+        PreparedTube prepared = controller_.prepare_tube(t);
         const std::lock_guard lock(mutex_);
         controller_.on_tube(std::move(prepared), wall_clock_ns());
       },

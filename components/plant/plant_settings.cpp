@@ -124,6 +124,9 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   c.gate.tube.validator.cover.dims = settings.containment;
   c.gate.tube.behind_boxes = settings.tube_check_behind_boxes;
   c.gate.tube.ahead_boxes = settings.tube_check_ahead_boxes;
+  c.gate.tube.frame_id = settings.frame_id;
+  c.gate.tube.workspace = PlanarBox(scenario.workspace);
+  c.gate.tube.obstacles = scenario.obstacles;
   c.disturbance_mode = settings.disturbance_mode;
   c.switch_period_s = settings.disturbance_switch_period_s;
   c.sensor = {scenario.sensor.x, scenario.sensor.y, scenario.sensor.theta};

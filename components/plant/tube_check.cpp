@@ -45,11 +45,27 @@ TubeCheck::TubeCheck(const TubeCheckSettings& settings)
     : settings_(settings),
       locator_(tracking::LocatorSettings{tracking::LocatorSettings{}.window_ahead,
                                          settings.validator.cover.dims}),
-      validator_(settings.validator) {}
+      validator_(settings.validator) {
+  if (settings_.workspace) world_.emplace(*settings_.workspace, settings_.obstacles);
+}
 
-PreparedTube TubeCheck::prepare(const msg::Tube& m) {
+std::optional<std::string> TubeCheck::box_problem(std::size_t k, const StateBox& b) const {
+  const std::string where = "box " + std::to_string(k) + " " + box_text(b);
+  if (is_empty(b) || !finite(b)) return where + " is empty or not finite";
+  if (world_ && !world_->is_valid(b)) {
+    return where + " leaves the workspace or meets an obstacle of the plant's scenario";
+  }
+  return std::nullopt;
+}
+
+PreparedTube TubeCheck::prepare(const msg::Tube& m) const {
   PreparedTube out;
   out.plan_id = m.plan_id;
+  if (!settings_.frame_id.empty() && m.header.frame_id != settings_.frame_id) {
+    out.problem =
+        "frame \"" + m.header.frame_id + "\" is not the plant's \"" + settings_.frame_id + "\"";
+    return out;
+  }
   if (m.boxes.empty()) {
     out.problem = "it has no boxes";
     return out;
@@ -62,8 +78,10 @@ PreparedTube TubeCheck::prepare(const msg::Tube& m) {
     TubeBox box;
     box.time = Interval(b.time.lower, b.time.upper);
     box.state = state_box(b.state);
-    if (box.time.is_empty() || is_empty(box.state) || !finite(box.state)) {
-      out.problem = "box " + std::to_string(k) + " is empty or not finite: " + box_text(box.state);
+    auto problem = box_problem(k, box.state);
+    if (!problem && box.time.is_empty()) problem = "box " + std::to_string(k) + ": empty time";
+    if (problem) {
+      out.problem = std::move(*problem);
       return out;
     }
     t.boxes.push_back(box);
@@ -72,17 +90,29 @@ PreparedTube TubeCheck::prepare(const msg::Tube& m) {
   return out;
 }
 
-std::string TubeCheck::install(PreparedTube p) {
+std::string TubeCheck::install(PreparedTube p, const std::optional<StateBox>& own_pose) {
   const std::string id = std::to_string(p.plan_id);
+  const std::string keeping = " (keeping plan " + std::to_string(plan_id()) + "): ";
+  if (p.tube && tube_ && p.plan_id == tube_->plan_id) return "tube " + id + " again: kept";
+  std::optional<std::size_t> k;
+  if (p.tube && own_pose) {
+    // Once per tube: where along it the robot is (a search of the whole tube).
+    tracking::TubeLocator probe({p.tube->boxes.size(), settings_.validator.cover.dims});
+    k = probe.locate(*p.tube, *own_pose);
+    if (!k || !tracking::covered_by(*own_pose, std::span(&p.tube->boxes[*k], 1),
+                                    settings_.validator.cover)) {
+      p.problem = "the plant's own pose " + box_text(*own_pose) + " is in none of its boxes";
+      p.tube.reset();
+    }
+  }
   if (!p.tube) {
     ++tubes_refused_;
-    return "refused tube " + id + " (keeping plan " + std::to_string(plan_id()) + "): " + p.problem;
+    return "refused tube " + id + keeping + p.problem;
   }
-  if (tube_ && p.plan_id == tube_->plan_id) return "tube " + id + " again: kept";
   const std::string replaced = tube_ ? " (replaces plan " + std::to_string(plan_id()) + ")" : "";
   tube_ = std::move(p.tube);
-  relocate_ = true;
-  locator_.reset();
+  locator_.reset(k.value_or(0));
+  relocate_ = !k;  // without a pose yet: search the whole tube at the first command
   return "tube " + id + ": " + std::to_string(tube_->boxes.size()) + " boxes" + replaced;
 }
 

@@ -24,7 +24,9 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
+#include "core/planning/validity_checker.hpp"
 #include "core/tracking/command_validator.hpp"
 #include "core/tracking/tube_locator.hpp"
 #include "core/tube/tube.hpp"
@@ -58,6 +60,14 @@ struct TubeCheckSettings {
   /// max_lookahead_boxes = 12 ahead, plus check_ahead = 4).
   std::size_t behind_boxes = 8;
   std::size_t ahead_boxes = 24;
+  /// What a tube must fit before it replaces the current one (a rogue tube in another frame, or
+  /// through an obstacle, must not become what commands are checked against): the plant's
+  /// frame (empty: any), every box's (x, y) inside the scenario's workspace and disjoint from
+  /// each of its obstacles (planning::BoxWorldValidityChecker, the planner's own test; no
+  /// workspace: not checked). The obstacles the message carries are the sender's claim.
+  std::string frame_id;
+  std::optional<PlanarBox> workspace;
+  std::vector<PlanarBox> obstacles;
 };
 
 /// The CPU cost of rule (b), measured with steady_clock per command checked [ns].
@@ -85,15 +95,16 @@ class TubeCheck {
   /// Throws std::invalid_argument for bad validator settings.
   explicit TubeCheck(const TubeCheckSettings& settings);
 
-  /// Converts a tube sample (edge-validated by the transport): refused if it has no boxes or a
-  /// box is empty or not finite. Needs no TubeCheck, so a node runs it outside its lock (a tube
-  /// may have 10^6 boxes).
-  static PreparedTube prepare(const msg::Tube& tube);
-  /// A new plan id replaces the current tube (the locator starts again from a search of the
-  /// whole tube); the same plan id again is ignored; a refused tube leaves the current one.
+  /// Converts a tube sample (edge-validated by the transport) and checks it against the
+  /// settings: refused if it has no boxes, a box is empty or not finite, it is in another frame,
+  /// or a box leaves the workspace or meets an obstacle. Reads nothing but the settings, so a
+  /// node may run it outside its lock while other calls run (a tube may have 10^5 boxes).
+  PreparedTube prepare(const msg::Tube& tube) const;
+  /// A new plan id replaces the current tube if the plant's own latest pose (when it has one) is
+  /// inside one of its boxes (a search of the whole tube, once): otherwise no command could be
+  /// proved in it. The same plan id again is ignored; a refused tube leaves the current one.
   /// Returns a log line.
-  std::string install(PreparedTube tube);
-  std::string on_tube(const msg::Tube& tube) { return install(prepare(tube)); }
+  std::string install(PreparedTube tube, const std::optional<StateBox>& own_pose);
   /// A tube sample the transport's edge validation dropped (counted as refused).
   std::string on_malformed_tube(const std::string& reason);
 
@@ -120,9 +131,13 @@ class TubeCheck {
   bool piece(StateBox& box, const tracking::Segment& s, const char* what, std::string& problem);
   std::string window_text() const;
 
+  /// The problem of box k of a tube in the settings' world, if any.
+  std::optional<std::string> box_problem(std::size_t k, const StateBox& b) const;
+
   TubeCheckSettings settings_;
+  std::optional<planning::BoxWorldValidityChecker> world_;
   std::optional<Tube> tube_;
-  bool relocate_ = true;             // search the whole tube once after a switch
+  bool relocate_ = true;             // search the whole tube at the next locate()
   std::span<const TubeBox> window_;  // set by locate()
   tracking::TubeLocator locator_;
   tracking::CommandValidator validator_;

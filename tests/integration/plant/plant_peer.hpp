@@ -111,14 +111,18 @@ class PlantPeer {
   std::optional<dds::Reader<msg::DiagnosticArray>> status_;
 };
 
-/// One box of 200 m x 200 m x 20 rad: the plant's tube rules refuse nothing that the timing and
-/// bounds tests send (their commands claim x, y in [0, 10], theta in [-4, 4]).
+/// One box over the reference scenario's workspace left of its first obstacle (x in [0, 2.4],
+/// y in [0, 10], any heading the tests reach), frame "map": the plant's tube rules refuse
+/// nothing that the timing and bounds tests send (their commands claim x in [0, 2.4], y in
+/// [0, 10], theta in [-4, 4], and drive less than 2 m up from the start box).
 inline msg::Tube open_tube(std::uint64_t plan_id = 1) {
   msg::Tube t;
+  t.header.frame_id = "map";
   t.plan_id = plan_id;
   t.boxes.resize(1);
   t.boxes[0].time = {0.0, 1e6};
-  t.boxes[0].state.x = t.boxes[0].state.y = {-100.0, 100.0};
+  t.boxes[0].state.x = {0.0, 2.4};
+  t.boxes[0].state.y = {0.0, 10.0};
   t.boxes[0].state.theta = {-10.0, 10.0};
   return t;
 }
@@ -138,7 +142,7 @@ inline msg::Command command(std::uint64_t seq, double v, double u, std::int64_t 
   c.horizon = duration_from_ns(horizon_ms * 1'000'000);
   // A little beyond the horizon: 0.3 (a double below 3/10) would not reach 300 ms exactly.
   c.enclosure.push_back(
-      {{0.0, static_cast<double>(horizon_ms) * 1e-3 + 1e-6}, {{0, 10}, {0, 10}, {-4, 4}}});
+      {{0.0, static_cast<double>(horizon_ms) * 1e-3 + 1e-6}, {{0, 2.4}, {0, 10}, {-4, 4}}});
   return c;
 }
 

@@ -234,9 +234,11 @@ TEST(PlantProcess, ReportsTheGoalAndExitsWithStatusZero) {
   ASSERT_NE(yaml.find(goal), std::string::npos);
   yaml.replace(yaml.find(goal), goal.size(), "goal: {x: [0.5, 1.5], y: [0.5, 1.5], theta: any}");
   const std::string scenario = dir.write("goal_at_start.yaml", yaml);
-  auto plant = start_plant("fastdds", lease.domain(), {"linger_s:=1.0"}, scenario);
+  // The peer first, and a linger of 2 s: on a loaded machine discovery took over 1 s, and the
+  // plant (goal reached at once) had exited before the peer saw any status.
   PlantPeer peer(dds::Vendor::kCycloneDds, lease.domain(), vendor_xml(),
                  kSource + "/config/qos/vtt.yaml");
+  auto plant = start_plant("fastdds", lease.domain(), {"linger_s:=2.0"}, scenario);
   EXPECT_EQ(plant->wait(30), 0) << plant->err();
   EXPECT_NE(plant->out().find("goal reached"), std::string::npos) << plant->out();
   EXPECT_EQ(peer.value("goal_reached"), "true");

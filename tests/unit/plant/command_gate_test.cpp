@@ -29,7 +29,7 @@ GateLimits limits() {
 /// decide here; the tube rules have their own tests (tube_check_test.cpp).
 struct Gate : CommandGate {
   explicit Gate(const GateLimits& l) : CommandGate(l) {
-    install_tube(TubeCheck::prepare(wide_tube()));
+    install_tube(prepare_tube(wide_tube()), std::nullopt);
   }
 };
 

@@ -41,6 +41,10 @@ GateLimits gate_limits() {
   l.controls = {0.2, 1.0, -1.0, 1.0};
   l.tube.validator.speed_disturbance = 0.02;
   l.tube.validator.turn_disturbance = 0.02;
+  // The reference scenario's workspace and first obstacle, right of the corridor.
+  l.tube.frame_id = "map";
+  l.tube.workspace = PlanarBox(Interval(0, 10), Interval(0, 10));
+  l.tube.obstacles = {PlanarBox(Interval(2.5, 3.5), Interval(0, 6))};
   return l;
 }
 
@@ -74,10 +78,10 @@ msg::Command tracker_command() {
                                        "map");
 }
 
-/// A gate that knows the corridor.
+/// A gate that knows the corridor (plan 7).
 struct Gate : CommandGate {
   Gate() : CommandGate(gate_limits()) {
-    install_tube(TubeCheck::prepare(corridor_message(corridor())));
+    install_tube(prepare_tube(corridor_message(corridor())), pose());
   }
 };
 
@@ -159,8 +163,10 @@ TEST(TubeCheck, RefusesEverythingWithoutATubeOrAPose) {
   const Verdict v = g.judge(c, kNow, kOwn);
   EXPECT_EQ(v.refusal, Refusal::kNoTube);
   EXPECT_EQ(to_string(*v.refusal), "no_tube");
-  g.install_tube(TubeCheck::prepare(corridor_message(corridor())));
+  // Installed before the plant has a pose: located at the first command instead.
+  g.install_tube(g.prepare_tube(corridor_message(corridor())), std::nullopt);
   EXPECT_EQ(g.judge(c, kNow, {std::nullopt, 0, {}}).refusal, Refusal::kNotRevalidated);
+  EXPECT_TRUE(g.judge(c, kNow, kOwn).accepted());
   // The plant's own pose outside every box: nothing can be proved.
   StateBox away = pose();
   away(0) = Interval(3.0, 3.04);
@@ -169,33 +175,42 @@ TEST(TubeCheck, RefusesEverythingWithoutATubeOrAPose) {
   EXPECT_NE(lost.detail.find("in no box of tube"), std::string::npos) << lost.detail;
 }
 
-TEST(TubeCheck, SwitchesCleanlyToANewPlanAndRefusesMalformedTubes) {
+TEST(TubeCheck, SwitchesCleanlyToANewPlanButRefusesTubesItCannotTrust) {
   Gate g;
   const msg::Command c = tracker_command();
   ASSERT_TRUE(g.judge(c, kNow, kOwn).accepted());
-  // Plan 8: the same corridor 4 m to the right. The robot is not in it: refused from now on.
+  auto install = [&g](const msg::Tube& t) { return g.install_tube(g.prepare_tube(t), pose()); };
+  // Each refused with the reason, plan 7 kept and commands still accepted.
   plant::PolylineTubeSpec right = corridor_spec();
   right.waypoints = {{5.0, 0.5}, {5.0, 9.0}};
   Tube moved = plant::make_polyline_tube(right);
   moved.plan_id = 8;
-  const std::string boxes = std::to_string(moved.boxes.size()) + " boxes";
-  EXPECT_EQ(g.install_tube(TubeCheck::prepare(corridor_message(moved))),
-            "tube 8: " + boxes + " (replaces plan 7)");
-  EXPECT_EQ(g.tube().plan_id(), 8u);
-  EXPECT_FALSE(g.judge(c, kNow, kOwn).accepted());
-  // A tube with a NaN bound (the transport drops such samples; the check does not rely on it).
-  msg::Tube bad = corridor_message(corridor(9));
-  bad.boxes[3].state.y.upper = std::numeric_limits<double>::quiet_NaN();
-  const std::string line = g.install_tube(TubeCheck::prepare(bad));
-  EXPECT_NE(line.find("refused tube 9 (keeping plan 8): box 3"), std::string::npos) << line;
-  EXPECT_EQ(g.tube().tubes_refused(), 1u);
-  EXPECT_EQ(g.tube().plan_id(), 8u);
-  // Plan 10, the corridor again: the locator searches the whole new tube, commands pass again.
-  EXPECT_EQ(g.install_tube(TubeCheck::prepare(corridor_message(corridor(10)))),
-            "tube 10: " + boxes + " (replaces plan 8)");
+  EXPECT_EQ(install(corridor_message(moved)),
+            "refused tube 8 (keeping plan 7): the plant's own pose " + box_text(pose()) +
+                " is in none of its boxes");
+  msg::Tube nan = corridor_message(corridor(9));
+  nan.boxes[3].state.y.upper = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(install(nan).find("refused tube 9 (keeping plan 7): box 3 "), std::string::npos);
+  msg::Tube obstacle = corridor_message(corridor(11));
+  obstacle.boxes[20].state.x.upper = 2.6;  // y about 5.5: into the obstacle x [2.5, 3.5] y [0, 6]
+  const std::string through = install(obstacle);
+  EXPECT_NE(through.find("refused tube 11 (keeping plan 7): box 20 "), std::string::npos)
+      << through;
+  EXPECT_NE(through.find("meets an obstacle"), std::string::npos) << through;
+  msg::Tube odom = corridor_message(corridor(12));
+  odom.header.frame_id = "odom";
+  EXPECT_EQ(install(odom),
+            "refused tube 12 (keeping plan 7): frame \"odom\" is not the plant's \"map\"");
+  EXPECT_EQ(g.tube().tubes_refused(), 4u);
+  EXPECT_EQ(g.tube().plan_id(), 7u);
   EXPECT_TRUE(g.judge(c, kNow, kOwn).accepted());
-  EXPECT_EQ(g.install_tube(TubeCheck::prepare(corridor_message(corridor(10)))),
-            "tube 10 again: kept");
+  // A good new plan replaces it (the robot located by a search of the whole tube); the same
+  // plan again changes nothing.
+  const std::string boxes = std::to_string(corridor().boxes.size()) + " boxes";
+  EXPECT_EQ(install(corridor_message(corridor(13))), "tube 13: " + boxes + " (replaces plan 7)");
+  EXPECT_EQ(g.tube().plan_id(), 13u);
+  EXPECT_TRUE(g.judge(c, kNow, kOwn).accepted());
+  EXPECT_EQ(install(corridor_message(corridor(13))), "tube 13 again: kept");
 }
 
 }  // namespace
