@@ -1,8 +1,11 @@
 #pragma once
-/// PlanPublisher over the vendor-neutral DDS transport: /vtt/tube with QoS profile "tube"
-/// (reliable, transient local, depth 1), /vtt/planner/markers with "markers", /diagnostics with
-/// "status" (config/qos/vtt.yaml). The participant's ros_discovery_info lists the node and these
-/// writers, so `ros2 node info /planner` shows its publishers.
+/// PlanPublisher over the vendor-neutral DDS transport: vtt/tube with QoS profile "tube"
+/// (reliable, transient local, depth 1), vtt/planner/markers with "markers", /diagnostics with
+/// "status" (config/qos/vtt.yaml), each name resolved by the node's identity (namespace and
+/// remaps: /vtt/tube in the default namespace, /robot1/vtt/tube under -r __ns:=/robot1). The
+/// participant's ros_discovery_info lists the node and these writers, so `ros2 node info /planner`
+/// shows its publishers.
+#include "config/node_identity.hpp"
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
 #include "planner/plan_publisher.hpp"
@@ -12,9 +15,11 @@ namespace vtt::planner_node {
 
 class DdsPlanPublisher final : public PlanPublisher {
  public:
-  /// Creates the participant and the writers. Throws std::runtime_error when DDS refuses,
+  /// Creates the participant and the writers, their topics resolved by `identity` (which should
+  /// name the same node as `options`). Throws std::runtime_error when DDS refuses,
   /// std::out_of_range when a QoS profile is missing from `qos`.
-  DdsPlanPublisher(const dds::ParticipantOptions& options, const dds::QosProfiles& qos);
+  DdsPlanPublisher(const dds::ParticipantOptions& options, const config::NodeIdentity& identity,
+                   const dds::QosProfiles& qos);
 
   void publish_tube(const msg::Tube& tube) override { tube_.write(tube); }
   void publish_markers(const msg::MarkerArray& markers) override { markers_.write(markers); }

@@ -91,7 +91,7 @@ int run(int argc, char** argv) {
   std::unique_ptr<vtt::planner_node::DdsPlanPublisher> publisher;
   if (!settings.dry_run) {
     publisher = std::make_unique<vtt::planner_node::DdsPlanPublisher>(
-        options, vtt::dds::load_qos_profiles(settings.qos_file));
+        options, identity, vtt::dds::load_qos_profiles(settings.qos_file));
   }
   vtt::planner_node::PlannerNode node(settings, scenario, identity.fully_qualified_name(),
                                       publisher.get());

@@ -1,11 +1,17 @@
 #pragma once
-/// The plant's topics (ROS names; the DDS topic is "rt" + name) and the keys of its status, shared
-/// by the plant, the demo monitor and the tests. A remap (-r /vtt/pose:=/x) changes a name for one
-/// process, as in ROS 2.
+/// The plant's topics and the keys of its status, shared by the plant, the demo monitor and the
+/// tests. Robot topics are relative ROS names resolved by the node's config::NodeIdentity as rclcpp
+/// does (namespace, then remaps; DDS topic "rt" + resolved name): /vtt/pose in the default
+/// namespace, /robot1/vtt/pose under `-r __ns:=/robot1`, so several robots share a domain. A remap
+/// (-r vtt/pose:=/x, or its resolved name /vtt/pose:=/x) changes a name for one process, as in ROS
+/// 2. /diagnostics stays absolute. A reader that uses these constants with a dds::Participant
+/// resolves them in that participant's namespace ("/" unless given). Names below are for "/".
 ///
 /// Time base of every stamp: ROS time = the system clock (ros_time.hpp).
 ///  - /vtt/pose               vtt_msgs/StateEnclosure  at the pose rate: a box that contains the
-///                                                      true state at header.stamp
+///                                                      true state at header.stamp; only once
+///                                                      the plant has a tube (before, no
+///                                                      command could pass its check)
 ///  - /vtt/pose_midpoint      geometry_msgs/PoseStamped the midpoint of that box (for rviz, ros2)
 ///  - /vtt/tube               vtt_msgs/Tube             subscribed (reliable, transient local):
 ///                                                      every command is checked against it
@@ -18,11 +24,11 @@
 
 namespace vtt::plant_node {
 
-inline constexpr std::string_view kPoseTopic = "/vtt/pose";
-inline constexpr std::string_view kPoseMidpointTopic = "/vtt/pose_midpoint";
-inline constexpr std::string_view kTubeTopic = "/vtt/tube";
-inline constexpr std::string_view kCommandTopic = "/vtt/cmd";
-inline constexpr std::string_view kGroundTruthTopic = "/vtt/debug/ground_truth";
+inline constexpr std::string_view kPoseTopic = "vtt/pose";
+inline constexpr std::string_view kPoseMidpointTopic = "vtt/pose_midpoint";
+inline constexpr std::string_view kTubeTopic = "vtt/tube";
+inline constexpr std::string_view kCommandTopic = "vtt/cmd";
+inline constexpr std::string_view kGroundTruthTopic = "vtt/debug/ground_truth";
 inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
 
 /// Status keys (DiagnosticStatus.values); numbers are decimal integers unless noted.

@@ -1,5 +1,8 @@
 #pragma once
-/// The tracker process's topics (ROS names; the DDS topic is "rt" + name) and status keys.
+/// The tracker process's topics and status keys. Robot topics are relative ROS names resolved by
+/// the node's config::NodeIdentity (namespace, then remaps; DDS topic "rt" + resolved name), so
+/// under `-r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute. Names below
+/// are for the default namespace.
 /// Time base of every stamp: ROS time = the system clock (plant/ros_time.hpp).
 ///  - /vtt/tube               vtt_msgs/Tube (subscribed, reliable, transient local)
 ///  - /vtt/pose               vtt_msgs/StateEnclosure (subscribed, deadline = pose period)
@@ -12,10 +15,10 @@
 
 namespace vtt::tracker_node {
 
-inline constexpr std::string_view kTubeTopic = "/vtt/tube";
-inline constexpr std::string_view kPoseTopic = "/vtt/pose";
-inline constexpr std::string_view kCommandTopic = "/vtt/cmd";
-inline constexpr std::string_view kMarkersTopic = "/vtt/tracker/markers";
+inline constexpr std::string_view kTubeTopic = "vtt/tube";
+inline constexpr std::string_view kPoseTopic = "vtt/pose";
+inline constexpr std::string_view kCommandTopic = "vtt/cmd";
+inline constexpr std::string_view kMarkersTopic = "vtt/tracker/markers";
 inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
 
 namespace status_key {
