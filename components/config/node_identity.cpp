@@ -1,6 +1,8 @@
 #include "config/node_identity.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 #include "config/ros_names.hpp"
@@ -12,6 +14,15 @@ void check_default(const std::optional<std::string>& problem, const std::string&
   if (problem) throw std::invalid_argument(what + ": " + *problem);
 }
 
+// The target of the first `from` rule (__node or __ns) that applies to a node called `node`.
+std::optional<std::string> first_rule_for(std::string_view from, const std::string& node,
+                                          const RosArguments& args) {
+  for (const RemapRule& rule : args.remaps) {
+    if (rule.from == from && (rule.node.empty() || rule.node == node)) return rule.to;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 NodeIdentity::NodeIdentity(std::string default_name, std::string default_namespace,
@@ -19,19 +30,10 @@ NodeIdentity::NodeIdentity(std::string default_name, std::string default_namespa
     : name_(std::move(default_name)), namespace_(std::move(default_namespace)) {
   check_default(node_name_problem(name_), "default node name \"" + name_ + '"');
   check_default(namespace_problem(namespace_), "default namespace \"" + namespace_ + '"');
-  const std::string original_name = name_;
-  bool renamed = false;
-  bool moved = false;
-  for (const RemapRule& rule : args.remaps) {
-    if (!rule.node.empty() && rule.node != original_name) continue;
-    if (rule.from == "__node" && !renamed) {
-      name_ = rule.to;
-      renamed = true;
-    } else if (rule.from == "__ns" && !moved) {
-      namespace_ = rule.to;
-      moved = true;
-    }
-  }
+  // As rcl_node_init: the name rule's node prefix refers to the name the code gives, the
+  // namespace rule's to the name after that rule (rcl_remap_node_namespace gets the new name).
+  name_ = first_rule_for("__node", name_, args).value_or(name_);
+  namespace_ = first_rule_for("__ns", name_, args).value_or(namespace_);
   for (const RemapRule& rule : args.remaps) {
     if (rule.from == "__node" || rule.from == "__ns") continue;
     if (!rule.node.empty() && rule.node != name_) continue;

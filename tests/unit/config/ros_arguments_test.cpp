@@ -168,6 +168,48 @@ TEST(RosArguments, RemapRulesTheRos2Way) {
   EXPECT_EQ(NodeIdentity("plant", "/", args).name(), "ignored");
 }
 
+// What vtt's nodes rely on for several robots on one domain (components/*/..._topics.hpp): the
+// robot topics are relative, /diagnostics absolute, and remaps match after expansion.
+TEST(RosArguments, RobotTopicsFollowTheNamespaceAsInRcl) {
+  const NodeIdentity root("plant", "/", RosArguments{});
+  EXPECT_EQ(root.resolve_topic("vtt/pose"), "/vtt/pose");  // default namespace: names unchanged
+  EXPECT_EQ(root.dds_topic("vtt/pose"), "rt/vtt/pose");
+  EXPECT_EQ(root.resolve_topic("/diagnostics"), "/diagnostics");
+
+  const RosArguments args = parse_ros_arguments(
+      Args{"vtt_plant", "--ros-args", "-r", "__ns:=/robot1", "-r", "vtt/cmd:=cmd_in", "-r",
+           "/robot1/vtt/tube:=/shared/tube", "-r", "/vtt/pose:=/never", "-r", "~/state:=state",
+           "-r", "plant:vtt/debug/ground_truth:=~/truth", "-r", "tracker:vtt/pose:=/t_pose"});
+  const NodeIdentity node("plant", "/", args);
+  EXPECT_EQ(node.resolve_topic("vtt/pose"), "/robot1/vtt/pose");  // "/vtt/pose" is another name
+  EXPECT_EQ(node.dds_topic("vtt/pose"), "rt/robot1/vtt/pose");
+  EXPECT_EQ(node.resolve_topic("/diagnostics"), "/diagnostics");
+  EXPECT_EQ(node.resolve_topic("vtt/cmd"), "/robot1/cmd_in");  // a relative target, expanded
+  EXPECT_EQ(node.resolve_topic("vtt/tube"), "/shared/tube");   // matched by its expanded name
+  EXPECT_EQ(node.resolve_topic("/robot1/vtt/tube"), "/shared/tube");
+  EXPECT_EQ(node.resolve_topic("~/state"), "/robot1/state");
+  EXPECT_EQ(node.resolve_topic("~"), "/robot1/plant");
+  EXPECT_EQ(node.resolve_topic("vtt/debug/ground_truth"), "/robot1/plant/truth");
+  // Two robots, one executable: the same relative name, two topics.
+  const RosArguments robot2 = parse_ros_arguments(Args{"x", "--ros-args", "-r", "__ns:=/robot2"});
+  EXPECT_EQ(NodeIdentity("plant", "/", robot2).resolve_topic("vtt/cmd"), "/robot2/vtt/cmd");
+}
+
+// rcl_node_init remaps the name first (a prefix names the default name), then the namespace
+// with the new name (rcl_remap_node_namespace is given it).
+TEST(RosArguments, NamespaceRuleRefersToTheRemappedName) {
+  const RosArguments renamed = parse_ros_arguments(
+      Args{"x", "--ros-args", "-r", "tracker:__node:=tracker_a", "-r", "tracker_a:__ns:=/robot1"});
+  EXPECT_EQ(NodeIdentity("tracker", "/", renamed).fully_qualified_name(), "/robot1/tracker_a");
+  const RosArguments old_name = parse_ros_arguments(
+      Args{"x", "--ros-args", "-r", "__node:=tracker_a", "-r", "tracker:__ns:=/robot1"});
+  EXPECT_EQ(NodeIdentity("tracker", "/", old_name).fully_qualified_name(), "/tracker_a");
+  const RosArguments first_wins =
+      parse_ros_arguments(Args{"x", "--ros-args", "-r", "__ns:=/a", "-r", "__ns:=/b", "-r",
+                               "__node:=n1", "-r", "__node:=n2"});
+  EXPECT_EQ(NodeIdentity("tracker", "/", first_wins).fully_qualified_name(), "/a/n1");
+}
+
 TEST(RosNames, ExpandsAndValidatesLikeRcl) {
   EXPECT_EQ(expand_topic_name("tube", "planner", "/"), "/tube");
   EXPECT_EQ(expand_topic_name("a/b", "planner", "/ns"), "/ns/a/b");
