@@ -18,8 +18,6 @@
 namespace vtt::faults {
 namespace {
 
-using launch::testing::started_pid;
-
 // config/plant.yaml and config/tracker.yaml.
 constexpr double kCommandDeadlineS = 0.08;
 constexpr double kPosePeriodS = 0.02;

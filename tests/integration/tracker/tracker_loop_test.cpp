@@ -55,7 +55,7 @@ double seconds(std::int64_t ns) { return static_cast<double>(ns - kEpoch) * 1e-9
 
 TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
   TrackerLoop loop(settings(), scenario(), kEpoch);
-  EXPECT_NE(loop.on_tube(tube_message(corridor(1.0), 7)).find("7"), std::string::npos);
+  EXPECT_NE(loop.on_tube(tube_message(corridor(1.0), 7)).find('7'), std::string::npos);
   plant::DubinsPlant p(
       Eigen::Vector3d(1.0, 1.0, 1.5707963),
       plant::DisturbanceSource({0.02, 0.02}, plant::DisturbanceMode::kBangBang, 3));
