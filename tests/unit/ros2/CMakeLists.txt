@@ -31,6 +31,6 @@ vtt_add_test(ros2_qos_yaml_test
 
 vtt_add_test(ros2_rviz_config_test
   SOURCES rviz_config_test.cpp
-  LIBS vtt::dds_transport yaml-cpp
+  LIBS vtt::dds_transport vtt::config yaml-cpp
   LABELS unit)
 target_compile_definitions(ros2_rviz_config_test PRIVATE VTT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,8 +7,13 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 
+#include "config/node_identity.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "planner/planner_topics.hpp"
+#include "plant/plant_topics.hpp"
+#include "tracker/tracker_topics.hpp"
 
 namespace vtt::ros2 {
 namespace {
@@ -20,11 +25,26 @@ struct Offer {
   std::string profile;
   std::string display_class;
 };
+
+// The names the nodes publish under in the default namespace, resolved from their (relative)
+// topic constants as each node resolves them: the rviz configuration is for one robot in "/".
+std::string resolved(std::string_view node, std::string_view topic) {
+  return config::NodeIdentity(std::string(node), "/", config::RosArguments{}).resolve_topic(topic);
+}
+
 const std::map<std::string, Offer> kOffers = {
-    {"/vtt/planner/markers", {"markers", "rviz_default_plugins/MarkerArray"}},
-    {"/vtt/tracker/markers", {"markers", "rviz_default_plugins/MarkerArray"}},
-    {"/vtt/pose_midpoint", {"default", "rviz_default_plugins/Pose"}},
+    {resolved("planner", planner_node::kMarkersTopic),
+     {"markers", "rviz_default_plugins/MarkerArray"}},
+    {resolved("tracker", tracker_node::kMarkersTopic),
+     {"markers", "rviz_default_plugins/MarkerArray"}},
+    {resolved("plant", plant_node::kPoseMidpointTopic), {"default", "rviz_default_plugins/Pose"}},
 };
+
+TEST(RvizConfig, TopicsAreTheDefaultNamespaceNames) {
+  EXPECT_EQ(kOffers.count("/vtt/planner/markers"), 1U);
+  EXPECT_EQ(kOffers.count("/vtt/tracker/markers"), 1U);
+  EXPECT_EQ(kOffers.count("/vtt/pose_midpoint"), 1U);
+}
 
 // A request matches an offer unless it asks for more (ros2-interop.md's compatibility rules).
 bool compatible(const YAML::Node& topic, const dds::QosProfile& offer) {
