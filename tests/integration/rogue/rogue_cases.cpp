@@ -1,5 +1,6 @@
 #include "rogue_cases.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -27,7 +28,7 @@ void add_malformed_tubes(std::vector<TubeCase>& cases, const msg::Tube& real, st
                          std::uint64_t& plan_id) {
   const auto add = [&](std::string name, msg::Tube t, std::vector<std::string> expect) {
     t.plan_id = plan_id++;
-    cases.push_back({std::move(name), std::move(t), std::move(expect)});
+    cases.push_back({std::move(name), [t] { return t; }, std::move(expect)});
   };
   msg::Tube t = real;
   t.boxes[k].state.x.lower = kNaN;
@@ -54,23 +55,27 @@ void add_malformed_tubes(std::vector<TubeCase>& cases, const msg::Tube& real, st
 }  // namespace
 
 std::vector<TubeCase> tube_cases(const msg::Tube& real, std::uint64_t first_plan_id,
-                                 std::size_t huge_boxes) {
+                                 std::size_t huge_boxes, std::function<std::size_t()> robot_box) {
   std::vector<TubeCase> cases;
   std::uint64_t plan_id = first_plan_id;
   const std::size_t k = real.boxes.size() / 2;
-  const auto add = [&](std::string name, msg::Tube t, std::vector<std::string> expect) {
-    t.plan_id = plan_id++;
-    cases.push_back({std::move(name), std::move(t), std::move(expect)});
-  };
   // First, while the robot drives: moving it loads the machine for seconds. Copies of the last
   // box keep the time chain valid and every box obstacle-free: only the size is wrong.
-  msg::Tube t = real;
-  t.boxes.resize(huge_boxes, real.boxes.back());
-  add(std::to_string(huge_boxes) + " boxes", t,
-      {"boxes: " + std::to_string(huge_boxes) + " elements, expected 1 to "});
+  cases.push_back({std::to_string(huge_boxes) + " boxes",
+                   [real, huge_boxes, id = plan_id++] {
+                     msg::Tube t = real;
+                     t.plan_id = id;
+                     t.boxes.resize(huge_boxes, real.boxes.back());
+                     return t;
+                   },
+                   {"boxes: " + std::to_string(huge_boxes) + " elements, expected 1 to "}});
   add_malformed_tubes(cases, real, k, plan_id);
   // Well formed, so only the tracker's own checks (tube_intake.hpp) can refuse these.
-  t = real;
+  const auto add = [&](std::string name, msg::Tube t, std::vector<std::string> expect) {
+    t.plan_id = plan_id++;
+    cases.push_back({std::move(name), [t] { return t; }, std::move(expect)});
+  };
+  msg::Tube t = real;
   const msg::PlanarBox& o = real.obstacles.front();
   t.boxes[k].state.x = {o.x.lower - 0.2, o.x.lower + 0.2};
   t.boxes[k].state.y = {o.y.lower + 0.1, o.y.lower + 0.4};
@@ -80,11 +85,18 @@ std::vector<TubeCase> tube_cases(const msg::Tube& real, std::uint64_t first_plan
   t = real;
   t.header.frame_id = "odom";
   add("wrong frame_id", t, {"header.frame_id \"odom\" is not the tracker's frame \"map\""});
-  t = real;
-  // The tube starts a third of the way along: its first box no longer holds the start.
-  t.boxes.erase(t.boxes.begin(), t.boxes.begin() + static_cast<std::ptrdiff_t>(k / 2 + 1));
-  add("a tube that does not contain the start", t,
-      {"boxes[0].state.", "does not contain the start initial."});
+  // Starts 10 boxes ahead of the robot (it cannot get there before the tube arrives): its first
+  // box holds neither the start nor the robot.
+  cases.push_back({"a tube that does not contain the start",
+                   [real, robot_box = std::move(robot_box), id = plan_id++] {
+                     msg::Tube s = real;
+                     s.plan_id = id;
+                     const std::size_t cut = std::min(robot_box() + 10, real.boxes.size() - 1);
+                     s.boxes.erase(s.boxes.begin(),
+                                   s.boxes.begin() + static_cast<std::ptrdiff_t>(cut));
+                     return s;
+                   },
+                   {"boxes[0].state.", "does not contain the start initial."}});
   return cases;
 }
 

@@ -10,19 +10,21 @@
 
 namespace vtt::rogue::testing {
 
-/// A bad tube and what the tracker's refusal (log line and last_tube_intake_refusal) must say.
+/// A bad tube, built when it is sent, and what the tracker's refusal (log line and
+/// last_tube_intake_refusal) must say.
 struct TubeCase {
   std::string name;
-  msg::Tube tube;
+  std::function<msg::Tube()> make;
   std::vector<std::string> expect;  ///< every one must appear in the refusal
 };
 
 /// Copies of `real` spoiled one way each (first `huge_boxes` boxes, then NaN, infinities,
 /// inverted intervals, no boxes, times going back, a box overlapping the first obstacle,
-/// another frame, a first box without the start), plan ids from `first_plan_id` on. Precondition:
-/// `real` has at least 8 boxes and one obstacle.
+/// another frame, and a tube that starts ahead of the robot: without the start and without the
+/// robot, cut at the box `robot_box()` says holds the robot when it is sent), plan ids from
+/// `first_plan_id` on. Precondition: `real` has at least 8 boxes and one obstacle.
 std::vector<TubeCase> tube_cases(const msg::Tube& real, std::uint64_t first_plan_id,
-                                 std::size_t huge_boxes);
+                                 std::size_t huge_boxes, std::function<std::size_t()> robot_box);
 
 /// A bad command, built when it is sent (its times are relative to the wall clock), and what
 /// the plant's refusal (its log line) must say; `kind` is the plant's refusal counter

@@ -142,12 +142,21 @@ class RogueRun : public ::testing::TestWithParam<Mix> {
   void send_tubes(RoguePeer& rogue, const SystemWatch& watch, LauncherProcess& launch,
                   const msg::Tube& real) {
     const std::string plan = std::to_string(real.plan_id);
-    for (const TubeCase& c : tube_cases(real, kFirstRoguePlan, 1'000'000)) {
+    // The tube box holding the robot now (by its newest ground-truth sample).
+    const auto robot_box = [&watch, &real] {
+      const std::vector<demo::TruthSample> truth = watch.truth();
+      demo::TubeContainment tube(real);
+      const auto box = truth.empty()
+                           ? std::nullopt
+                           : tube.locate(truth.back().x, truth.back().y, truth.back().theta).box;
+      return box.value_or(0);
+    };
+    for (const TubeCase& c : tube_cases(real, kFirstRoguePlan, 1'000'000, robot_box)) {
       SCOPED_TRACE("tube case: " + c.name);
       const std::uint64_t before = watch.count("/tracker", tracker_node::intake_key::kRefused);
       const LoadMarks load(watch);
       const auto t0 = std::chrono::steady_clock::now();
-      rogue.send(c.tube);
+      rogue.send(c.make());
       const double sent_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       // The diagnostics topic: the intake's counter and its last refusal.
