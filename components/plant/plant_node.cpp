@@ -193,7 +193,12 @@ bool PlantNode::tick(std::int64_t now, Schedule& due) {
     if (now >= due.pose) {
       counts_.max_pose_lateness_ns = std::max(counts_.max_pose_lateness_ns, now - due.pose);
       pose_box = controller_.measure();
-      pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
+      // Published once there is a tube to check commands against: the tracker commands on each
+      // pose, and before the tube reached the plant every command would be refused (the tube
+      // reached the tracker up to 100 ms earlier in the demo).
+      if (controller_.tube_check().has_tube()) {
+        pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
+      }
       due.pose = next_tick(due.pose, now, due.pose_period);
     }
     goal = controller_.goal_reached();

@@ -65,20 +65,24 @@ TEST_P(PlantDefence, RefusesEveryRogueCommandAndKeepsTheRobotInTheTube) {
   auto plant = start_plant(GetParam(), lease.domain());
   PlantPeer peer(dds::Vendor::kCycloneDds, lease.domain(),
                  kSource + "/config/dds/loopback.{vendor}.xml", kSource + "/config/qos/vtt.yaml");
-  ASSERT_TRUE(PlantPeer::wait_until([&] { return !peer.poses().empty() && peer.status(); }, 30))
-      << plant->err();
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.status().has_value(); }, 30)) << plant->err();
   std::uint64_t seq = 0;
 
-  // 1. No tube yet: even an honest command is refused.
-  peer.send(claimed(++seq, 0.5, 0.0, 300, honest_claim(peer.poses().back())));
+  // 1. No tube yet: no pose is published, and even an honest command is refused.
+  msg::StateEnclosure start;
+  start.box = {{0.88, 1.12}, {0.88, 1.12}, {kHalfPi - 0.07, kHalfPi + 0.07}};
+  peer.send(claimed(++seq, 0.5, 0.0, 300, honest_claim(start)));
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("refused.no_tube") == 1; }, 10))
       << plant->err();
+  EXPECT_TRUE(peer.poses().empty());
+  EXPECT_GT(peer.truths().size(), 10u);  // the plant runs
 
   // 2. The tube; then honest commands every 50 ms, with rogue ones between them.
   const Tube tube = corridor(3);
   Scenario scenario;
   peer.send_tube(planner_node::tube_message(scenario, tube, time_from_ns(wall_clock_ns()), "map"));
-  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tube_plan_id") == 3; }, 10))
+  ASSERT_TRUE(PlantPeer::wait_until(
+      [&] { return peer.count("tube_plan_id") == 3 && !peer.poses().empty(); }, 10))
       << plant->err();
   int rogue_a = 0, rogue_b = 0, honest = 0;
   for (int k = 0; k < 40; ++k) {
