@@ -269,7 +269,7 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"command_bytes\":" << command_bytes(t.enclosure_steps)
     << ",\"ddsperf_bytes\":" << o.ddsperf_bytes << ",\"distance_m\":" << json_number(t.distance_m)
     << ",\"duration_s\":" << o.duration_s << ",\"load\":" << (o.load ? "true" : "false")
-    << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
+    << ",\"rt\":" << (o.rt ? "true" : "false") << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
     << ",\"tracker_rss_growth_kb\":" << (r.tracker_rss_last_kb - r.tracker_rss_first_kb)
     << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
     << ",\"tracker_exit\":" << r.tracker_exit;

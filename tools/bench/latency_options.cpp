@@ -1,6 +1,7 @@
 #include "latency_options.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -94,6 +95,47 @@ std::vector<VendorMix> parse_mixes(const std::string& list) {
   return out;
 }
 
+int parse_domain(const std::string& v) {
+  std::size_t used = 0;
+  int domain = -1;
+  try {
+    domain = std::stoi(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v.size() || domain < 0 || domain > 232) {
+    throw std::invalid_argument("--domain: expected an integer in [0, 232], got '" + v + "'");
+  }
+  return domain;
+}
+
+/// The options the benchmark passes to its own child processes; false if `a` is none of them.
+bool parse_internal_option(const std::string& a, const std::function<std::string()>& value,
+                           LatencyOptions& o) {
+  if (a == "--single-mix") {  // one mix, in its own process
+    o.mode = Mode::kSingleMix;
+  } else if (a == "--ddsperf-result") {  // "<median us>/<bytes>", median may be "-"
+    const std::string v = value();
+    const auto slash = v.find('/');
+    if (slash == std::string::npos) throw std::invalid_argument("--ddsperf-result: bad value " + v);
+    if (v.substr(0, slash) != "-") o.ddsperf_us = std::stod(v.substr(0, slash));
+    o.ddsperf_bytes = std::stoul(v.substr(slash + 1));
+  } else if (a == "--echo") {  // the ping-pong peer
+    o.mode = Mode::kEcho;
+  } else if (a == "--busy") {  // the load process
+    o.mode = Mode::kBusy;
+  } else if (a == "--vendor") {
+    o.vendor = value();
+  } else if (a == "--poll-ms") {
+    o.poll_ms = static_cast<int>(positive(a, value(), true));
+  } else if (a == "--steps") {
+    o.steps = static_cast<std::size_t>(positive(a, value(), false));
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool& help) {
@@ -128,40 +170,12 @@ LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool&
     } else if (a == "--ddsperf-s") {
       o.ddsperf_s = positive(a, value(), true);
     } else if (a == "--domain") {
-      const std::string v = value();
-      std::size_t used = 0;
-      try {
-        o.domain = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || o.domain < 0 || o.domain > 232) {
-        throw std::invalid_argument("--domain: expected an integer in [0, 232], got '" + v + "'");
-      }
+      o.domain = parse_domain(value());
     } else if (a == "--tracker") {
       o.tracker = value();
     } else if (a == "--source-dir") {
       o.source_dir = value();
-    } else if (a == "--single-mix") {  // internal: one mix, in its own process
-      o.mode = Mode::kSingleMix;
-    } else if (a == "--ddsperf-result") {  // internal: "<median us>/<bytes>", median may be "-"
-      const std::string v = value();
-      const auto slash = v.find('/');
-      if (slash == std::string::npos)
-        throw std::invalid_argument("--ddsperf-result: bad value " + v);
-      if (v.substr(0, slash) != "-") o.ddsperf_us = std::stod(v.substr(0, slash));
-      o.ddsperf_bytes = std::stoul(v.substr(slash + 1));
-    } else if (a == "--echo") {  // internal: the ping-pong peer
-      o.mode = Mode::kEcho;
-    } else if (a == "--busy") {  // internal: the load process
-      o.mode = Mode::kBusy;
-    } else if (a == "--vendor") {
-      o.vendor = value();
-    } else if (a == "--poll-ms") {
-      o.poll_ms = static_cast<int>(positive(a, value(), true));
-    } else if (a == "--steps") {
-      o.steps = static_cast<std::size_t>(positive(a, value(), false));
-    } else {
+    } else if (!parse_internal_option(a, value, o)) {
       throw std::invalid_argument("unknown option '" + a + "'");
     }
   }
