@@ -1,42 +1,23 @@
-// The Cyclone DDS backend's factories, instantiated for every transported message type.
-#include "dds/cyclonedds/backend.hpp"
+// The Cyclone DDS backend's entry points (dds/transport/backend.hpp), instantiated for every
+// transported message type.
 #include "dds/cyclonedds/cyclonedds_participant.hpp"
 #include "dds/cyclonedds/cyclonedds_reader.hpp"
 #include "dds/cyclonedds/cyclonedds_writer.hpp"
+#include "dds/transport/backend_definitions.hpp"
 #include "dds/transport/message_types.hpp"
 
-namespace vtt::dds::cyclonedds {
+namespace vtt::dds::detail {
 
-std::shared_ptr<detail::ParticipantPort> make_participant(const ParticipantOptions& options) {
-  return std::make_shared<CycloneDdsParticipant>(options);
-}
+template <>
+struct BackendTypes<Vendor::kCycloneDds>
+    : BackendTypeSet<cyclonedds::CycloneDdsParticipant, cyclonedds::CycloneDdsWriter,
+                     cyclonedds::CycloneDdsReader> {};
 
-template <class T>
-std::unique_ptr<detail::WriterPort<T>> make_writer(
-    const std::shared_ptr<detail::ParticipantPort>& participant, const detail::EndpointSpec& spec,
-    WriterEvents events) {
-  return std::make_unique<CycloneDdsWriter<T>>(
-      std::static_pointer_cast<CycloneDdsParticipant>(participant), spec, std::move(events));
-}
-
-template <class T>
-std::unique_ptr<detail::ReaderPort> make_reader(
-    const std::shared_ptr<detail::ParticipantPort>& participant, const detail::EndpointSpec& spec,
-    detail::SampleCallback<T> on_sample, ReaderEvents events) {
-  return std::make_unique<CycloneDdsReader<T>>(
-      std::static_pointer_cast<CycloneDdsParticipant>(participant), spec, std::move(on_sample),
-      std::move(events));
-}
-
-// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
-#define VTT_INSTANTIATE(T)                                                                         \
-  template std::unique_ptr<detail::WriterPort<T>> make_writer<T>(                                  \
-      const std::shared_ptr<detail::ParticipantPort>&, const detail::EndpointSpec&, WriterEvents); \
-  template std::unique_ptr<detail::ReaderPort> make_reader<T>(                                     \
-      const std::shared_ptr<detail::ParticipantPort>&, const detail::EndpointSpec&,                \
-      detail::SampleCallback<T>, ReaderEvents);
+template std::shared_ptr<ParticipantPort> make_backend_participant<Vendor::kCycloneDds>(
+    const ParticipantOptions&);
+// NOLINTNEXTLINE(bugprone-macro-parentheses): T is a type in template arguments
+#define VTT_INSTANTIATE(T) template struct BackendEndpoints<Vendor::kCycloneDds, T>;
 VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_INSTANTIATE)
 #undef VTT_INSTANTIATE
-// NOLINTEND(bugprone-macro-parentheses)
 
-}  // namespace vtt::dds::cyclonedds
+}  // namespace vtt::dds::detail

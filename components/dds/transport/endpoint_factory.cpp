@@ -1,7 +1,6 @@
 // Dispatches the public templates to the backend chosen at run time, for every type of
 // message_types.hpp (a type outside that list fails to link, by design).
-#include "dds/cyclonedds/backend.hpp"
-#include "dds/fastdds/backend.hpp"
+#include "dds/transport/backend.hpp"
 #include "dds/transport/message_types.hpp"
 #include "dds/transport/ports.hpp"
 
@@ -11,9 +10,10 @@ template <class T>
 std::unique_ptr<WriterPort<T>> make_writer_port(const std::shared_ptr<ParticipantPort>& participant,
                                                 const EndpointSpec& spec, WriterEvents events) {
   if (participant->vendor() == Vendor::kFastDds) {
-    return fastdds::make_writer<T>(participant, spec, std::move(events));
+    return BackendEndpoints<Vendor::kFastDds, T>::make_writer(participant, spec, std::move(events));
   }
-  return cyclonedds::make_writer<T>(participant, spec, std::move(events));
+  return BackendEndpoints<Vendor::kCycloneDds, T>::make_writer(participant, spec,
+                                                               std::move(events));
 }
 
 template <class T>
@@ -21,9 +21,11 @@ std::unique_ptr<ReaderPort> make_reader_port(const std::shared_ptr<ParticipantPo
                                              const EndpointSpec& spec, SampleCallback<T> on_sample,
                                              ReaderEvents events) {
   if (participant->vendor() == Vendor::kFastDds) {
-    return fastdds::make_reader<T>(participant, spec, std::move(on_sample), std::move(events));
+    return BackendEndpoints<Vendor::kFastDds, T>::make_reader(
+        participant, spec, std::move(on_sample), std::move(events));
   }
-  return cyclonedds::make_reader<T>(participant, spec, std::move(on_sample), std::move(events));
+  return BackendEndpoints<Vendor::kCycloneDds, T>::make_reader(
+      participant, spec, std::move(on_sample), std::move(events));
 }
 
 // NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments

@@ -2,8 +2,7 @@
 
 #include <stdexcept>
 
-#include "dds/cyclonedds/backend.hpp"
-#include "dds/fastdds/backend.hpp"
+#include "dds/transport/backend.hpp"
 
 namespace vtt::dds {
 
@@ -27,8 +26,9 @@ ParticipantOptions normalized(const ParticipantOptions& options) {
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) : options_(normalized(options)) {
-  port_ = options_.vendor == Vendor::kFastDds ? fastdds::make_participant(options_)
-                                              : cyclonedds::make_participant(options_);
+  port_ = options_.vendor == Vendor::kFastDds
+              ? detail::make_backend_participant<Vendor::kFastDds>(options_)
+              : detail::make_backend_participant<Vendor::kCycloneDds>(options_);
 }
 
 }  // namespace vtt::dds
