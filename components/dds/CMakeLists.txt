@@ -40,6 +40,7 @@ vtt_add_library(dds_cyclonedds
     cyclonedds/cyclonedds_participant.cpp
     cyclonedds/cyclonedds_qos.cpp
     cyclonedds/cyclonedds_reader_listener.cpp
+    cyclonedds/cyclonedds_topic_endpoint.cpp
     cyclonedds/cyclonedds_writer_listener.cpp
   PUBLIC_LIBS vtt::dds_transport
   PRIVATE_LIBS vtt::dds_cyclonedds_types CycloneDDS::ddsc)

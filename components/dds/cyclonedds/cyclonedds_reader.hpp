@@ -5,14 +5,13 @@
 
 #include <array>
 #include <memory>
-#include <string>
 
 #include "dds/cyclonedds/cyclonedds_participant.hpp"
 #include "dds/cyclonedds/cyclonedds_qos.hpp"
 #include "dds/cyclonedds/cyclonedds_reader_listener.hpp"
+#include "dds/cyclonedds/cyclonedds_topic_endpoint.hpp"
 #include "dds/cyclonedds/types/wire_sample.hpp"
 #include "dds/messages/traits.hpp"
-#include "dds/transport/type_name_check.hpp"
 
 namespace vtt::dds::cyclonedds {
 
@@ -28,38 +27,22 @@ class CycloneDdsReader final : public detail::ReaderPort {
         on_sample_(std::move(on_sample)),
         edge_(std::move(events)),
         listener_(edge_, [this](dds_entity_t reader) { drain(reader); }),
-        topic_name_(spec.dds_topic) {
-    detail::require_type_name("cyclonedds", Support::descriptor()->m_typename,
-                              msg::MessageTraits<T>::kDdsName);
-    topic_ = dds_create_topic(participant_->handle(), Support::descriptor(), topic_name_.c_str(),
-                              nullptr, nullptr);
-    check(topic_, "cannot create topic '" + topic_name_ + "'");
-    const QosHandle qos = make_qos(spec.qos);
-    if (!spec.user_data.empty()) {  // ROS 2's "typehash=...;"
-      dds_qset_userdata(qos.get(), spec.user_data.data(), spec.user_data.size());
-    }
-    const ListenerHandle listener = listener_.make();
-    reader_ = dds_create_reader(participant_->handle(), topic_, qos.get(), listener.get());
-    if (reader_ < 0) {
-      dds_delete(topic_);
-      check(reader_, "cannot create a reader on '" + topic_name_ + "'");
-    }
-  }
+        endpoint_(CycloneDdsTopicEndpoint::Kind::kReader, participant_->handle(),
+                  Support::descriptor(), msg::MessageTraits<T>::kDdsName, spec,
+                  listener_.make().get()) {}
   ~CycloneDdsReader() override {
     listener_.close();
     edge_.close();
-    dds_delete(reader_);
-    dds_delete(topic_);
-  }
+  }  // then endpoint_ deletes the reader and the topic
   CycloneDdsReader(const CycloneDdsReader&) = delete;
   CycloneDdsReader& operator=(const CycloneDdsReader&) = delete;
 
   std::int32_t matched_count() const override {
     dds_subscription_matched_status_t status{};
-    check(dds_get_subscription_matched_status(reader_, &status), "matched status");
+    check(dds_get_subscription_matched_status(endpoint_.entity(), &status), "matched status");
     return static_cast<std::int32_t>(status.current_count);
   }
-  Guid guid() const override { return entity_guid(reader_); }
+  Guid guid() const override { return entity_guid(endpoint_.entity()); }
   std::uint64_t accepted_count() const override { return edge_.accepted_count(); }
   std::uint64_t rejected_count() const override { return edge_.rejected_count(); }
 
@@ -72,7 +55,7 @@ class CycloneDdsReader final : public detail::ReaderPort {
       std::array<void*, kBatch> samples{};  // samples[0] == nullptr: Cyclone lends the buffers
       std::array<dds_sample_info_t, kBatch> infos{};
       const dds_return_t n = dds_take(reader, samples.data(), infos.data(), kBatch, kBatch);
-      check(n, "take on '" + topic_name_ + "'");
+      check(n, "take on '" + endpoint_.topic_name() + "'");
       if (n == 0) return;
       for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
         if (!infos[i].valid_data) continue;  // dispose/unregister notifications carry no sample
@@ -88,9 +71,7 @@ class CycloneDdsReader final : public detail::ReaderPort {
   detail::SampleCallback<T> on_sample_;
   detail::ReaderEdge edge_;
   CycloneDdsReaderListener listener_;
-  std::string topic_name_;
-  dds_entity_t topic_ = 0;
-  dds_entity_t reader_ = 0;
+  CycloneDdsTopicEndpoint endpoint_;  // last: deleted first, before the listener it calls
 };
 
 }  // namespace vtt::dds::cyclonedds
