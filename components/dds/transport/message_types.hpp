@@ -1,18 +1,5 @@
 #pragma once
-/// Every message type the transport carries. Writer<T> and Reader<T> link only for these:
-/// each backend and endpoint_factory.cpp instantiate their templates from this one list.
-#include "dds/messages/traits.hpp"
-
-// X(type) for each supported message type.
-#define VTT_DDS_FOR_EACH_MESSAGE_TYPE(X) \
-  X(::vtt::msg::PoseStamped)             \
-  X(::vtt::msg::Twist)                   \
-  X(::vtt::msg::TwistStamped)            \
-  X(::vtt::msg::Path)                    \
-  X(::vtt::msg::MarkerArray)             \
-  X(::vtt::msg::DiagnosticArray)         \
-  X(::vtt::msg::ParticipantEntitiesInfo) \
-  X(::vtt::msg::Tube)                    \
-  X(::vtt::msg::StateEnclosure)          \
-  X(::vtt::msg::Command)                 \
-  X(::vtt::msg::StateStamped)
+/// Every message type the transport carries: VTT_DDS_FOR_EACH_MESSAGE_TYPE(X), the list of
+/// dds/messages/message_types.hpp. Writer<T> and Reader<T> link only for these: each backend
+/// and endpoint_factory.cpp instantiate their templates from that one list.
+#include "dds/messages/message_types.hpp"

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "dds/cyclonedds/types/wire_sample.hpp"
+#include "dds/messages/message_types.hpp"
 
 namespace vtt::dds::cyclonedds {
 namespace {
@@ -84,27 +85,12 @@ T deserialize(std::span<const std::uint8_t> payload) {
   return message;
 }
 
-template std::vector<std::uint8_t> serialize(const msg::PoseStamped&);
-template msg::PoseStamped deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::Twist&);
-template msg::Twist deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::TwistStamped&);
-template msg::TwistStamped deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::Path&);
-template msg::Path deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::MarkerArray&);
-template msg::MarkerArray deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::DiagnosticArray&);
-template msg::DiagnosticArray deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::ParticipantEntitiesInfo&);
-template msg::ParticipantEntitiesInfo deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::Tube&);
-template msg::Tube deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::StateEnclosure&);
-template msg::StateEnclosure deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::Command&);
-template msg::Command deserialize(std::span<const std::uint8_t>);
-template std::vector<std::uint8_t> serialize(const msg::StateStamped&);
-template msg::StateStamped deserialize(std::span<const std::uint8_t>);
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
+#define VTT_INSTANTIATE(T)                                   \
+  template std::vector<std::uint8_t> serialize<T>(const T&); \
+  template T deserialize<T>(std::span<const std::uint8_t>);
+VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_INSTANTIATE)
+#undef VTT_INSTANTIATE
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // namespace vtt::dds::cyclonedds
