@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "probe_test_support.hpp"
 
@@ -19,6 +23,38 @@ struct QosCase {
 
 class QosEvents : public ::testing::TestWithParam<QosCase> {};
 
+// The reader is done (or the test is over): a clean stop, as ros2 launch does it.
+void expect_clean_stop(ProbeProcess& probe) {
+  probe.interrupt();
+  EXPECT_EQ(probe.wait_exit(seconds(30)), 0) << probe.transcript();
+}
+
+// A reader and a writer of `type` whose profiles cannot match: each reports incompatible QoS
+// naming `policy`. Each side reports when it has discovered the other, which need not happen at
+// the same time: both stay (--linger-s) until both have reported, then stop on SIGINT. Returns
+// the stopped probes for further checks.
+std::pair<std::unique_ptr<ProbeProcess>, std::unique_ptr<ProbeProcess>> expect_incompatible(
+    const QosCase& c, const std::string& type, const std::string& reader_profile,
+    const std::string& writer_profile, const std::string& policy) {
+  const std::vector<std::string> wait = {"--wait-incompatible", "--timeout-s", "30", "--linger-s",
+                                         "30"};
+  std::vector<std::string> r = {"--role", "reader", "--type", type, "--profile", reader_profile};
+  r.insert(r.end(), wait.begin(), wait.end());
+  std::vector<std::string> w = {"--role", "writer", "--type", type, "--profile", writer_profile};
+  w.insert(w.end(), wait.begin(), wait.end());
+  auto reader = start_probe(c.vendors.reader, c.domain, r);
+  auto writer = start_probe(c.vendors.writer, c.domain, w);
+  for (ProbeProcess* probe : {reader.get(), writer.get()}) {
+    EXPECT_TRUE(probe->wait_for_line("incompatible_qos", seconds(30))) << probe->transcript();
+  }
+  for (ProbeProcess* probe : {reader.get(), writer.get()}) {
+    expect_clean_stop(*probe);
+    EXPECT_FALSE(probe->lines_with({"incompatible_qos policy=" + policy}).empty())
+        << probe->transcript();
+  }
+  return {std::move(reader), std::move(writer)};
+}
+
 // Reliable + transient local, keep last 1: a reader that joins after five tubes were written
 // gets exactly the last one.
 TEST_P(QosEvents, LateJoinerGetsLastTube) {
@@ -33,8 +69,7 @@ TEST_P(QosEvents, LateJoinerGetsLastTube) {
                              "--count", "1", "--settle-ms", "500", "--timeout-s", "30"});
   EXPECT_EQ(reader->wait_exit(seconds(45)), 0) << reader->transcript();
   EXPECT_EQ(sample_indices(*reader, "Tube"), std::vector<int>{4}) << reader->transcript();
-  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
-  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  expect_clean_stop(*writer);
 }
 
 // A 20 ms deadline: once the writer stops (it stays alive), the reader reports missed
@@ -52,8 +87,7 @@ TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
        "--period-ms", "5", "--wait-match-s", "30", "--linger-s", "40"});
   ASSERT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
                                                << writer->transcript();
-  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
-  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  expect_clean_stop(*writer);
   const auto samples = reader->lines_with({" sample StateEnclosure "});
   ASSERT_EQ(samples.size(), 50U) << reader->transcript();
   const double last_sample_ms = line_time_ms(samples.back());
@@ -74,54 +108,14 @@ TEST_P(QosEvents, DeadlineMissedAfterWriterStops) {
 
 // A best-effort writer and a reliable reader never match; both sides say why.
 TEST_P(QosEvents, IncompatibleReliabilityReportedOnBothSides) {
-  const auto& [vendors, domain] = GetParam();
-  const int d = domain;
-  auto reader =
-      start_probe(vendors.reader, d,
-                  {"--role", "reader", "--type", "StateEnclosure", "--profile", "reliable",
-                   "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
-  auto writer =
-      start_probe(vendors.writer, d,
-                  {"--role", "writer", "--type", "StateEnclosure", "--profile", "best_effort",
-                   "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
-  // Each side reports when it has discovered the other, which need not happen at the same time:
-  // both stay (--linger-s) until both have reported, then stop on SIGINT.
-  EXPECT_TRUE(reader->wait_for_line("incompatible_qos", seconds(30))) << reader->transcript();
-  EXPECT_TRUE(writer->wait_for_line("incompatible_qos", seconds(30))) << writer->transcript();
-  reader->interrupt();
-  writer->interrupt();
-  EXPECT_EQ(reader->wait_exit(seconds(30)), 0) << reader->transcript();
-  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
-  EXPECT_FALSE(reader->lines_with({"incompatible_qos policy=RELIABILITY"}).empty())
-      << reader->transcript();
-  EXPECT_FALSE(writer->lines_with({"incompatible_qos policy=RELIABILITY"}).empty())
-      << writer->transcript();
+  const auto [reader, writer] =
+      expect_incompatible(GetParam(), "StateEnclosure", "reliable", "best_effort", "RELIABILITY");
   EXPECT_TRUE(reader->lines_with({"matched", "current=1"}).empty()) << reader->transcript();
 }
 
 // A reader asking for a deadline the writer does not offer: DEADLINE is the reason.
 TEST_P(QosEvents, IncompatibleDeadlineReported) {
-  const auto& [vendors, domain] = GetParam();
-  const int d = domain;
-  auto reader =
-      start_probe(vendors.reader, d,
-                  {"--role", "reader", "--type", "Command", "--profile", "deadline_volatile",
-                   "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
-  auto writer = start_probe(vendors.writer, d,
-                            {"--role", "writer", "--type", "Command", "--profile", "reliable",
-                             "--wait-incompatible", "--timeout-s", "30", "--linger-s", "30"});
-  // Each side reports when it has discovered the other, which need not happen at the same time:
-  // both stay (--linger-s) until both have reported, then stop on SIGINT.
-  EXPECT_TRUE(reader->wait_for_line("incompatible_qos", seconds(30))) << reader->transcript();
-  EXPECT_TRUE(writer->wait_for_line("incompatible_qos", seconds(30))) << writer->transcript();
-  reader->interrupt();
-  writer->interrupt();
-  EXPECT_EQ(reader->wait_exit(seconds(30)), 0) << reader->transcript();
-  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
-  EXPECT_FALSE(reader->lines_with({"incompatible_qos policy=DEADLINE"}).empty())
-      << reader->transcript();
-  EXPECT_FALSE(writer->lines_with({"incompatible_qos policy=DEADLINE"}).empty())
-      << writer->transcript();
+  expect_incompatible(GetParam(), "Command", "deadline_volatile", "reliable", "DEADLINE");
 }
 
 // Samples 1 (a NaN) and 2 (an inverted interval) are rejected at the reader's edge, counted and
@@ -139,8 +133,7 @@ TEST_P(QosEvents, MalformedSamplesRejectedAtTheEdge) {
                    "--corrupt", "nan,inverted", "--wait-match-s", "30", "--linger-s", "40"});
   EXPECT_EQ(reader->wait_exit(seconds(60)), 0) << reader->transcript() << "writer:\n"
                                                << writer->transcript();
-  writer->interrupt();  // the reader is done; a clean stop, as ros2 launch does it
-  EXPECT_EQ(writer->wait_exit(seconds(30)), 0) << writer->transcript();
+  expect_clean_stop(*writer);
   for (const std::string type : {"Tube", "StateEnclosure", "Command"}) {
     EXPECT_EQ(sample_indices(*reader, type), (std::vector<int>{0, 3})) << type;
     EXPECT_EQ(reader->lines_with({"event " + type + " rejected"}).size(), 2U) << type;
