@@ -115,6 +115,8 @@ void merge_blocks(const std::vector<ParameterBlock>& blocks, std::string_view no
     for (const ParameterBlock& block : blocks) {
       if (is_wildcard_pattern(block.node_pattern) == exact_pass) continue;
       if (!node_pattern_matches(block.node_pattern, node_fqn)) continue;
+      // The last block applied is the most specific one: missing parameters are reported there.
+      into.set_block_location(block.where);
       for (const Parameter& parameter : block.parameters) into.set(parameter);
     }
   }

@@ -34,7 +34,11 @@ const Parameter& ParameterSet::require(std::string_view name) const {
   if (const Parameter* parameter = find(name)) return *parameter;
   std::string problem = "missing required parameter";
   if (!node_name_.empty()) problem += " of node " + node_name_;
-  throw ConfigError(SourceLocation{origin_, 0, 0}, std::string(name), problem);
+  if (block_where_.file.empty()) {
+    if (origin_ != "<no parameter file>") problem += " (no block for it in the parameter files)";
+    throw ConfigError(SourceLocation{origin_, 0, 0}, std::string(name), problem);
+  }
+  throw ConfigError(block_where_, std::string(name), problem + " in its block");
 }
 
 void ParameterSet::fail(const Parameter& parameter, const std::string& problem) const {

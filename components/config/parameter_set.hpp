@@ -7,9 +7,11 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "config/bounds.hpp"
+#include "config/config_error.hpp"
 #include "config/parameter_value.hpp"
 
 namespace vtt::config {
@@ -27,6 +29,9 @@ class ParameterSet {
 
   const std::string& node_name() const { return node_name_; }
   const std::string& origin() const { return origin_; }
+  /// Where the block that gave this node its parameters starts (`/planner:` in a parameter
+  /// file): a missing required parameter is reported there. Unset: only the origin is named.
+  void set_block_location(SourceLocation where) { block_where_ = std::move(where); }
 
   /// Adds or replaces the parameter of that name.
   void set(Parameter parameter);
@@ -121,6 +126,7 @@ class ParameterSet {
 
   std::string node_name_;
   std::string origin_;
+  SourceLocation block_where_;
   std::map<std::string, Parameter, std::less<>> parameters_;
 };
 

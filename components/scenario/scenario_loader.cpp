@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "config/scalar_text.hpp"
 #include "config/yaml_loader.hpp"
 #include "scenario/planner_params_loader.hpp"
 
@@ -27,8 +28,12 @@ Interval proper_interval(const ConfigNode& parent, std::string_view key) {
 
 PlanarBox planar_box(const ConfigNode& node) {
   node.expect_only({"x", "y"});
+  // Every value is read before the box is filled: an Eigen comma initializer left short by an
+  // exception asserts in its destructor (the config fuzzer's first find: abort, not an error).
+  const Interval x = proper_interval(node, "x");
+  const Interval y = proper_interval(node, "y");
   PlanarBox b;
-  b << proper_interval(node, "x"), proper_interval(node, "y");
+  b << x, y;
   return b;
 }
 
@@ -43,8 +48,11 @@ Interval heading(const ConfigNode& parent, bool allow_any) {
 
 StateBox state_box(const ConfigNode& node, bool allow_any_heading) {
   node.expect_only({"x", "y", "theta"});
+  const Interval x = interval_of(node.at("x"));
+  const Interval y = interval_of(node.at("y"));
+  const Interval theta = heading(node, allow_any_heading);
   StateBox b;
-  b << interval_of(node.at("x")), interval_of(node.at("y")), heading(node, allow_any_heading);
+  b << x, y, theta;  // values first: see planar_box
   return b;
 }
 
@@ -69,6 +77,44 @@ void check_margin(const ConfigNode& node, const PoseHalfWidths& margin,
     node.fail(
         "every tracking margin must exceed the sensor half-width (the tracker cannot hold "
         "the robot closer than its pose enclosure)");
+  }
+}
+
+bool overlaps(const Interval& a, const Interval& b) {
+  return a.lower() <= b.upper() && b.lower() <= a.upper();
+}
+
+bool within(const Interval& inner, const Interval& outer) {
+  return outer.lower() <= inner.lower() && inner.upper() <= outer.upper();
+}
+
+std::string show(const PlanarBox& b) {
+  auto one = [](const Interval& i) {
+    return "[" + config::format_real(i.lower()) + ", " + config::format_real(i.upper()) + "]";
+  };
+  return "x " + one(b(0)) + ", y " + one(b(1));
+}
+
+// Start and goal boxes that no plan can ever satisfy are contradictions in the file, reported at
+// the box's own line: no point of the box in the workspace, or the whole box inside one obstacle.
+// A box that only touches an obstacle or the workspace border stays the planner's verdict
+// (status start_in_collision: it proves, with outward rounding, what is clear).
+void check_placement(const ConfigNode& root, std::string_view key, const Scenario& s,
+                     const StateBox& box) {
+  const ConfigNode node = root.at(key);
+  const std::string what = key == "initial" ? "the start box" : "the goal box";
+  const PlanarBox xy = (PlanarBox() << box(0), box(1)).finished();
+  if (!overlaps(xy(0), s.workspace(0)) || !overlaps(xy(1), s.workspace(1))) {
+    node.fail(what + " (" + show(xy) + ") has no point in the workspace (" + show(s.workspace) +
+              ")");
+  }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const PlanarBox& o = s.obstacles[i];
+    if (within(xy(0), o(0)) && within(xy(1), o(1))) {
+      const ConfigNode obstacle = root.at("obstacles").at(i);
+      node.fail(what + " (" + show(xy) + ") lies inside obstacles[" + std::to_string(i) + "] (" +
+                show(o) + ", line " + std::to_string(obstacle.location().line) + ")");
+    }
   }
 }
 
@@ -106,6 +152,8 @@ Scenario scenario_from(const ConfigNode& root) {
   s.sensor = half_widths(root.at("sensor"));
   s.tracking_margin = half_widths(root.at("tracking_margin"));
   check_margin(root.at("tracking_margin"), s.tracking_margin, s.sensor);
+  check_placement(root, "initial", s, s.initial);
+  check_placement(root, "goal", s, s.goal);
   if (const std::optional<ConfigNode> p = root.find("planner")) {
     s.planner = planner_params(*p, s.controls);
   }

@@ -42,15 +42,22 @@ Interval read_interval(const ConfigNode& node) {
 
 PlanarBox read_planar(const ConfigNode& node) {
   node.expect_only({"x", "y"});
+  // Every value is read before the box is filled: an Eigen comma initializer left short by an
+  // exception asserts in its destructor (found by the config fuzzer).
+  const Interval x = read_interval(node.at("x"));
+  const Interval y = read_interval(node.at("y"));
   PlanarBox b;
-  b << read_interval(node.at("x")), read_interval(node.at("y"));
+  b << x, y;
   return b;
 }
 
 StateBox read_state(const ConfigNode& node) {
   node.expect_only({"x", "y", "theta"});
+  const Interval x = read_interval(node.at("x"));
+  const Interval y = read_interval(node.at("y"));
+  const Interval theta = read_interval(node.at("theta"));
   StateBox b;
-  b << read_interval(node.at("x")), read_interval(node.at("y")), read_interval(node.at("theta"));
+  b << x, y, theta;  // values first: see read_planar
   return b;
 }
 
@@ -58,9 +65,13 @@ TubeBox read_box(const ConfigNode& node) {
   node.expect_only({"t", "x", "y", "theta", "dz1", "dz2"});
   TubeBox b;
   b.time = read_interval(node.at("t"));
-  b.state << read_interval(node.at("x")), read_interval(node.at("y")),
-      read_interval(node.at("theta"));
-  b.flat << b.state(0), b.state(1), read_interval(node.at("dz1")), read_interval(node.at("dz2"));
+  const Interval x = read_interval(node.at("x"));
+  const Interval y = read_interval(node.at("y"));
+  const Interval theta = read_interval(node.at("theta"));
+  const Interval dz1 = read_interval(node.at("dz1"));
+  const Interval dz2 = read_interval(node.at("dz2"));
+  b.state << x, y, theta;  // values first: see read_planar
+  b.flat << x, y, dz1, dz2;
   return b;
 }
 
@@ -125,7 +136,10 @@ void write_tube_file(const std::filesystem::path& path, const TubeFile& file) {
 }
 
 TubeFile read_tube_file(const std::filesystem::path& path) {
-  const ConfigNode root = config::load_yaml_file(path);
+  return tube_file_from(config::load_yaml_file(path));
+}
+
+TubeFile tube_file_from(const ConfigNode& root) {
   root.expect_only({"format", "version", "scenario", "plan_id", "workspace", "obstacles", "initial",
                     "goal", "boxes", "edges"});
   if (root.required<std::string>("format") != "vtt_tube")

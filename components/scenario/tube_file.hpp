@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "config/config_node.hpp"
 #include "core/planning/plan.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/tube/tube.hpp"
@@ -45,5 +46,7 @@ std::string tube_file_text(const TubeFile& file);
 void write_tube_file(const std::filesystem::path& path, const TubeFile& file);
 /// Reads a file; throws vtt::config::ConfigError (file:line:column) for a malformed one.
 TubeFile read_tube_file(const std::filesystem::path& path);
+/// The same from a parsed document (for tests and the config fuzzer).
+TubeFile tube_file_from(const config::ConfigNode& root);
 
 }  // namespace vtt::scenario

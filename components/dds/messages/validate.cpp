@@ -81,6 +81,18 @@ Problem check_nanosec(const std::string& field, std::uint32_t nanosec) {
   return field + ".nanosec: " + std::to_string(nanosec) + " is not below 10^9";
 }
 
+// A NUL inside a CDR string is representable in the bytes but not a string to everyone: Cyclone
+// and every C reader cut it there, Fast DDS keeps it, so two readers would see different frames,
+// and the sample cannot be re-sent (msg::check_wire_string refuses it). Found by the messages
+// fuzzer (tests/fuzz).
+Problem check_header(const Header& h) {
+  if (const std::size_t nul = h.frame_id.find('\0'); nul != std::string::npos) {
+    return "header.frame_id: NUL character at " + std::to_string(nul) + " of " +
+           std::to_string(h.frame_id.size());
+  }
+  return check_nanosec("header.stamp", h.stamp.nanosec);
+}
+
 Problem check_size(const std::string& field, std::size_t size, std::size_t min, std::size_t max) {
   if (size < min || size > max) {
     return field + ": " + std::to_string(size) + " elements, expected " + std::to_string(min) +
@@ -137,7 +149,7 @@ Problem check_tube_box(std::size_t i, const TubeBox& b) {
 }  // namespace
 
 std::optional<std::string> validate(const Tube& m) {
-  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+  if (auto p = check_header(m.header)) {
     return p;
   }
   if (auto p = check_box("workspace", m.workspace)) {
@@ -169,14 +181,14 @@ std::optional<std::string> validate(const Tube& m) {
 }
 
 std::optional<std::string> validate(const StateEnclosure& m) {
-  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+  if (auto p = check_header(m.header)) {
     return p;
   }
   return check_box("box", m.box);
 }
 
 std::optional<std::string> validate(const Command& m) {
-  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+  if (auto p = check_header(m.header)) {
     return p;
   }
   if (auto p = check_finite("v", m.v)) {
@@ -220,7 +232,7 @@ std::optional<std::string> validate(const Command& m) {
 }
 
 std::optional<std::string> validate(const StateStamped& m) {
-  if (auto p = check_nanosec("header.stamp", m.header.stamp.nanosec)) {
+  if (auto p = check_header(m.header)) {
     return p;
   }
   if (auto p = check_finite("x", m.x)) {

@@ -182,8 +182,9 @@ TEST_F(ParameterFileTest, RangeAndMissingAndUnknownParameters) {
                       "expected a value in [0, 255], got 300");
   expect_config_error([&] { (void)p.required_in_range<int>("tries", 1, 100); }, file, 9, 12,
                       "tries", "expected a value in [1, 100], got 300");
-  expect_config_error([&] { (void)p.required<int>("horizon"); }, file, 0, 0, "horizon",
-                      "missing required parameter of node /planner");
+  // A missing parameter is reported in the node's own block (where it would be added).
+  expect_config_error([&] { (void)p.required<int>("horizon"); }, file, 6, 5, "horizon",
+                      "missing required parameter of node /planner in its block");
   EXPECT_EQ(p.optional<int>("horizon", 5), 5);
   // shared_knob comes from a wildcard block and use_sim_time is universal: neither is unknown.
   const ConfigError error = expect_config_error(

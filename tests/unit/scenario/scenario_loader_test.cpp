@@ -83,6 +83,16 @@ TEST(ScenarioLoader, BadFilesSayWhereAndWhat) {
       {"seed: 1", "seed: 1\n  speeds: [2.0]", "planner.speeds[0]"},
       {"edge_duration_s: 1.0", "edge_duration_s: 20.0", "use more steps per edge"},
       {"speed_relative: 0.02", "speed_relative: abc", "disturbance.speed_relative"},
+      // An error in a box's second value (a Debug build aborted in Eigen's comma initializer).
+      {"workspace: {x: [0, 10], y: [0, 10]}", "workspace: {x: [0, 10], y: [10, 0]}", "workspace.y"},
+      {"initial: {x: [0.9, 1.1], y: [0.9, 1.1]", "initial: {x: [0.9, 1.1], y: [1.1, 0.9]",
+       "initial.y"},
+      // Start and goal placements no plan can satisfy, at the box's own line.
+      {"initial: {x: [0.9, 1.1]", "initial: {x: [2.9, 3.1]", "initial: the start box"},
+      {"initial: {x: [0.9, 1.1]", "initial: {x: [2.9, 3.1]", "inside obstacles[0]"},
+      {"goal: {x: [8, 9.5]", "goal: {x: [18, 19.5]", "has no point in the workspace"},
+      {"goal: {x: [8, 9.5], y: [0.5, 2.5]", "goal: {x: [2.6, 3.4], y: [0.5, 2.5]",
+       "goal: the goal box"},
   };
   for (const Case& c : cases) {
     const std::string message = error_for(c.from, c.to);

@@ -92,6 +92,23 @@ TEST(Validate, TimeNanosecondsMustBeNormalised) {
   EXPECT_THAT(problem(c), HasSubstr("start.nanosec: 2000000000"));
 }
 
+// Found by tests/fuzz (the messages target): Fast DDS decodes a frame_id with NULs, which other
+// readers would cut short and no writer can send again.
+TEST(Validate, FrameIdMustNotHoldANul) {
+  StateEnclosure m = t::state_enclosure();
+  m.header.frame_id = std::string("map\0odom", 8);
+  EXPECT_EQ(problem(m), "header.frame_id: NUL character at 3 of 8");
+  Tube tube = t::tube(1);
+  tube.header.frame_id = std::string(4, '\0');
+  EXPECT_THAT(problem(tube), HasSubstr("header.frame_id: NUL character at 0"));
+  Command c = t::command(2);
+  c.header.frame_id.push_back('\0');
+  EXPECT_THAT(problem(c), HasSubstr("header.frame_id"));
+  StateStamped s = t::state_stamped();
+  s.header.frame_id = std::string(1, '\0');
+  EXPECT_THAT(problem(s), HasSubstr("header.frame_id"));
+}
+
 TEST(Validate, StateEnclosure) {
   StateEnclosure m = t::state_enclosure();
   m.box.theta = {0.5, 0.4};
