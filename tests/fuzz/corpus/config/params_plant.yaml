@@ -1,0 +1,23 @@
+# Parameters of the plant process (vtt_plant --help lists them all). ROS 2 parameter file:
+#   vtt_plant --ros-args --params-file config/plant.yaml
+# Relative paths are relative to this file's folder.
+/plant:
+  ros__parameters:
+    scenario_file: scenarios/reference.yaml  # bounds, disturbance, sensor, start and goal
+    qos_file: qos/vtt.yaml
+    frame_id: map
+    seed: 1                        # disturbance, sensor offsets, the true start in the initial box
+    pose_period_s: 0.02            # pose enclosure at 50 Hz (the tracker's control period)
+    ground_truth_period_s: 0.01    # debug topic for tests and Figure 6
+    status_period_s: 0.2
+    # Requested deadline on /vtt/cmd: a miss while moving brakes at once. Not shorter than the
+    # deadline the tracker offers (its control period, else DDS does not match them); 4 control
+    # periods: three late or lost commands in a row are tolerated (the command in force is
+    # validated up to its horizon, 5 periods), a silent tracker stops the robot before that.
+    command_deadline_s: 0.08
+    max_command_horizon_s: 0.5
+    max_command_lead_s: 0.5
+    disturbance_switch_period_s: 0.005
+    disturbance_mode: uniform
+    max_run_time_s: 120.0
+    linger_s: 0.5

@@ -1,0 +1,28 @@
+# QoS profiles of the vtt topics (loaded by vtt::dds::load_qos_profiles).
+# Keys: base, reliability (reliable|best_effort), durability (volatile|transient_local),
+# history (keep_last|keep_all), depth, deadline, lifespan, lease ("<n> ns|us|ms|s" or infinite),
+# liveliness (automatic|manual_by_topic). Unset durations are infinite.
+# Compatibility rules (ros2-interop.md): a reader must not ask for more than the writer offers
+# (reliable vs best effort, transient local vs volatile, a shorter deadline or lease).
+profiles:
+  # ROS 2's own profiles.
+  default: {reliability: reliable, durability: volatile, history: keep_last, depth: 10}
+  sensor_data: {reliability: best_effort, durability: volatile, history: keep_last, depth: 5}
+
+  # The planner's tube: late joiners (a restarted tracker) must get the current plan.
+  tube: {base: default, durability: transient_local, depth: 1}
+
+  # The plant's pose enclosure and the tracker's commands: only the newest sample matters, and
+  # silence is a fault. Nodes set the deadline to their control period (these are defaults);
+  # the lease lets a reader notice a dead peer within half a second.
+  pose: {base: default, depth: 1, deadline: 100 ms, liveliness: automatic, lease: 500 ms}
+  command: {base: default, depth: 1, deadline: 100 ms, liveliness: automatic, lease: 500 ms}
+
+  # What rviz shows: reliable (ros2-interop.md); transient local so a late rviz sees the scene.
+  markers: {base: default, durability: transient_local, depth: 1}
+
+  # diagnostic_msgs/DiagnosticArray status reports.
+  status: {base: default, depth: 10}
+
+  # ros_discovery_info, as rmw_dds_common publishes it.
+  discovery_info: {base: default, durability: transient_local, depth: 1}
