@@ -1,7 +1,7 @@
 # Parameters of the planner process (vtt_planner --help lists them all). ROS 2 parameter file:
 #   vtt_planner --ros-args --params-file config/planner.yaml
 # Relative paths are relative to this file's folder.
-/planner:
+/**/planner:  # every node named planner, in any namespace (-r __ns:=/robot1 -> /robot1/planner)
   ros__parameters:
     scenario_file: scenarios/reference.yaml  # map, start, goal, bounds and the planner's tuning
     qos_file: qos/vtt.yaml                   # profiles "tube", "markers", "status"

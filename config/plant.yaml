@@ -1,7 +1,7 @@
 # Parameters of the plant process (vtt_plant --help lists them all). ROS 2 parameter file:
 #   vtt_plant --ros-args --params-file config/plant.yaml
 # Relative paths are relative to this file's folder.
-/plant:
+/**/plant:  # every node named plant, in any namespace (-r __ns:=/robot1 -> /robot1/plant)
   ros__parameters:
     scenario_file: scenarios/reference.yaml  # bounds, disturbance, sensor, start and goal
     qos_file: qos/vtt.yaml

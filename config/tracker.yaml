@@ -2,7 +2,7 @@
 #   vtt_tracker --ros-args --params-file config/tracker.yaml
 # Relative paths are relative to this file's folder. The values are those of the closed-loop
 # test (tests/unit/core/tracking) and of the benchmark (BENCHMARKS.md, vtt_bench_tracker).
-/tracker:
+/**/tracker:  # every node named tracker, in any namespace (-r __ns:=/robot1 -> /robot1/tracker)
   ros__parameters:
     scenario_file: scenarios/reference.yaml  # control and disturbance bounds
     qos_file: qos/vtt.yaml                   # profiles "tube", "pose", "command", "markers", "status"

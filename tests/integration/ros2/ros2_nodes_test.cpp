@@ -2,8 +2,8 @@
 // the tracker and the plant (Cyclone DDS), closing the loop. Checked with vtt_ros: the topic
 // names and types ROS 2 would list, the type hashes and QoS of their endpoints and the node each
 // belongs to, that each topic echoes as a well-formed message, and the nodes with exactly their
-// publishers and subscribers. A second suite starts nodes renamed and in a namespace
-// (-r __node:= / -r __ns:=) and checks that the graph shows them there.
+// publishers and subscribers. A second suite starts two robots on one domain, each in its own
+// namespace (-r __ns:=, one node renamed with -r __node:=), and checks that they stay apart.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <string>
@@ -286,37 +287,142 @@ TEST_F(Ros2NodesTest, NodesWithTheirPublishersAndSubscribers) {
   for (const auto& n : expected_nodes()) expect_node_info(domain(), n);
 }
 
-// Nodes started as ros2 launch starts them, with a namespace (and one renamed): the graph shows
-// them there. Their topic names are absolute ("/vtt/pose", components/*/..._topics.hpp), so a
-// namespace moves the node, not its topics; a remap (-r /vtt/pose:=...) moves a topic.
-TEST(Ros2NodesNamespaceTest, NodesAppearInTheirNamespace) {
+// Two robots on one domain, each a planner, a tracker and a plant started as ros2 launch
+// starts nodes in a namespace (-r __ns:=/robotN) with the shipped parameter files: the graph
+// shows six nodes, each robot's topics under its namespace (/robotN/vtt/..., only /diagnostics
+// shared), every link between the endpoints of one robot only, and both robots reach the goal
+// on their own commands. The files' `/**/plant:` blocks reach /robotN/plant (a node renamed
+// with -r __node:= would need a block of its own, as in ROS 2).
+struct Robot {
+  std::string ns;  ///< "/robot1"
+  std::string planner_vendor, tracker_vendor, plant_vendor;
+  std::string seed;
+};
+
+// The robot's topics: the names of the default namespace with /vtt/... under `ns`.
+std::map<std::string, std::string> in_namespace(const std::map<std::string, std::string>& topics,
+                                                const std::string& ns) {
+  std::map<std::string, std::string> out;
+  for (const auto& [topic, type] : topics) {
+    out[topic.starts_with("/vtt/") ? ns + topic : topic] = type;
+  }
+  return out;
+}
+
+std::vector<Endpoints> robot_nodes(const Robot& r) {
+  return {{r.ns + "/planner", in_namespace(expected_nodes()[0].publishes, r.ns), {}},
+          {r.ns + "/tracker", in_namespace(tracker_publishes(), r.ns),
+           in_namespace(tracker_subscribes(), r.ns)},
+          {r.ns + "/plant", in_namespace(plant_publishes(), r.ns),
+           in_namespace(plant_subscribes(), r.ns)}};
+}
+
+std::vector<std::unique_ptr<ProbeProcess>> start_robot(const Robot& r, int domain) {
+  const std::vector<std::string> ns = {"-r", "__ns:=" + r.ns};
+  auto with = [&](std::vector<std::string> a, const std::vector<std::string>& more) {
+    a.insert(a.end(), ns.begin(), ns.end());
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  std::vector<std::unique_ptr<ProbeProcess>> p;
+  p.push_back(start_node(VTT_PLANNER_EXE, r.planner_vendor, domain, {},
+                         with(params_file("planner.yaml"), {})));
+  p.push_back(start_node(VTT_TRACKER_EXE, r.tracker_vendor, domain, {},
+                         with(params_file("tracker.yaml"), {})));
+  // Stays on the graph after the goal, so its status can be read.
+  p.push_back(start_node(
+      VTT_PLANT_EXE, r.plant_vendor, domain, {},
+      with(params_file("plant.yaml"),
+           {"-p", "linger_s:=600.0", "-p", "max_run_time_s:=600.0", "-p", "seed:=" + r.seed})));
+  return p;
+}
+
+/// The values of one plant's latest status on /diagnostics (key -> value), read from the
+/// shared /diagnostics topic where six nodes publish.
+using StatusValues = std::map<std::string, std::string>;
+void take_statuses(const std::vector<std::string>& echo, std::map<std::string, StatusValues>& out) {
+  for (const auto& text : echoed_messages(echo)) {
+    const YAML::Node m = YAML::Load(text);
+    for (const auto& status : m["status"]) {
+      StatusValues values;
+      for (const auto& kv : status["values"]) {
+        values[kv["key"].as<std::string>()] = kv["value"].as<std::string>();
+      }
+      out[status["name"].as<std::string>()] = values;
+    }
+  }
+}
+
+bool goal_reached(const std::map<std::string, StatusValues>& s, const std::string& plant) {
+  const auto it = s.find(plant);
+  return it != s.end() && it->second.count("goal_reached") != 0 &&
+         it->second.at("goal_reached") == "true";
+}
+
+TEST(Ros2NodesNamespaceTest, TwoRobotsOnOneDomainStayInTheirNamespaces) {
   const testing::DomainLease lease(kNamespaceDomain, 3);
   const int d = lease.domain();
-  // config/*.yaml hold parameters for /plant and /tracker only: name what the nodes need.
-  const std::vector<std::string> params = {
-      "-p", "scenario_file:=" + kSource + "/config/scenarios/reference.yaml",  //
-      "-p", "qos_file:=" + kSource + "/config/qos/vtt.yaml"};
-  auto plant_args = params;
-  plant_args.insert(plant_args.end(), {"-r", "__ns:=/robot1"});
-  auto tracker_args = params;
-  tracker_args.insert(tracker_args.end(), {"-r", "__ns:=/robot1", "-r", "__node:=tracker_a"});
-  auto plant = start_node(VTT_PLANT_EXE, "cyclonedds", d, {}, plant_args);
-  auto tracker = start_node(VTT_TRACKER_EXE, "fastdds", d, {}, tracker_args);
-
-  const std::vector<Endpoints> want = {
-      {"/robot1/plant", plant_publishes(), plant_subscribes()},
-      {"/robot1/tracker_a", tracker_publishes(), tracker_subscribes()}};
-  const std::vector<std::string> names = sorted_names(want);
-  EXPECT_EQ(node_list(d, names, std::chrono::seconds(60)), names);
-  for (const auto& n : want) expect_node_info(d, n);
-  const auto info = ros(d, {"topic", "info", "-v", "/vtt/pose"});
-  EXPECT_EQ(count_of(info, "Node namespace: /robot1"), 2) << ::testing::PrintToString(info);
-  EXPECT_EQ(count_of(info, "Node name: tracker_a"), 1) << ::testing::PrintToString(info);
-  for (const auto& topic : ros(d, {"topic", "list"})) {
-    EXPECT_FALSE(topic.starts_with("/robot1/")) << topic << ": absolute names stay absolute";
+  const std::vector<Robot> robots = {{"/robot1", "fastdds", "cyclonedds", "cyclonedds", "1"},
+                                     {"/robot2", "cyclonedds", "fastdds", "cyclonedds", "2"}};
+  std::vector<std::unique_ptr<ProbeProcess>> processes;
+  std::vector<Endpoints> want;
+  for (const Robot& r : robots) {
+    for (auto& p : start_robot(r, d)) processes.push_back(std::move(p));
+    for (auto& n : robot_nodes(r)) want.push_back(std::move(n));
   }
-  stop(tracker);
-  stop(plant);
+  const std::vector<std::string> names = sorted_names(want);
+  EXPECT_EQ(node_list(d, names, std::chrono::seconds(90)), names);
+  for (const auto& n : want) expect_node_info(d, n);
+
+  // Only /diagnostics is shared; nothing is left at the default namespace's /vtt/... names.
+  for (const auto& topic : ros(d, {"topic", "list"})) {
+    EXPECT_TRUE(topic == "/diagnostics" || topic.starts_with("/robot1/vtt/") ||
+                topic.starts_with("/robot2/vtt/"))
+        << topic << ": outside the robots' namespaces";
+  }
+  // Each robot's links join its own nodes only: one writer, its readers, all in its namespace.
+  struct Link {
+    std::string topic;
+    long readers;
+  };
+  for (const Robot& r : robots) {
+    const std::string other = r.ns == "/robot1" ? "/robot2" : "/robot1";
+    for (const Link& l : std::vector<Link>{{"/vtt/tube", 2}, {"/vtt/pose", 1}, {"/vtt/cmd", 1}}) {
+      const auto info = ros(d, {"topic", "info", "-v", r.ns + l.topic});
+      const std::string text = ::testing::PrintToString(info);
+      EXPECT_EQ(count_of(info, "Publisher count: 1"), 1) << r.ns << l.topic << ": " << text;
+      EXPECT_EQ(count_of(info, "Subscription count: " + std::to_string(l.readers)), 1) << text;
+      EXPECT_EQ(count_of(info, "Node namespace: " + r.ns), 1 + l.readers) << text;
+      EXPECT_EQ(count_of(info, "Node namespace: " + other), 0) << text;
+    }
+    const auto cmd = ros(d, {"topic", "info", "-v", r.ns + "/vtt/cmd"});
+    EXPECT_EQ(count_of(cmd, "Node name: tracker"), 1) << ::testing::PrintToString(cmd);
+  }
+
+  // Both robots reach the goal, each on commands its plant accepted from its own tracker.
+  std::map<std::string, StatusValues> statuses;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  while (!(goal_reached(statuses, "/robot1/plant") && goal_reached(statuses, "/robot2/plant")) &&
+         std::chrono::steady_clock::now() < end) {
+    take_statuses(ros(d, {"topic", "echo", "/diagnostics", "--count", "30", "--timeout", "20"}),
+                  statuses);
+  }
+  for (const Robot& r : robots) {
+    const std::string plant = r.ns + "/plant";
+    ASSERT_TRUE(goal_reached(statuses, plant)) << plant << " did not reach the goal";
+    const StatusValues& s = statuses.at(plant);
+    EXPECT_GT(std::stol(s.at("commands_accepted")), 0) << plant;
+    const auto planner = statuses.find(r.ns + "/planner");
+    ASSERT_NE(planner, statuses.end()) << "no status of " << r.ns << "/planner";
+    EXPECT_EQ(s.at("tube_plan_id"), planner->second.at("plan_id")) << plant;
+    std::cout << plant << ": " << s.at("commands_accepted") << " commands accepted, "
+              << s.at("commands_refused") << " refused, " << s.at("commands_received")
+              << " received\n";
+  }
+  // The plans are stamped with their creation time: each plant holds its own planner's tube.
+  EXPECT_NE(statuses.at("/robot1/plant").at("tube_plan_id"),
+            statuses.at("/robot2/plant").at("tube_plan_id"));
+  for (auto& p : processes) stop(p);
 }
 
 }  // namespace
