@@ -1,7 +1,9 @@
 #include "tracker/node_settings.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace vtt::tracker_node {
@@ -18,8 +20,37 @@ std::string path_parameter(const config::ParameterSet& p, std::string_view name)
   return (std::filesystem::path(parameter->where.file).parent_path() / path).lexically_normal();
 }
 
+// Durations and lengths are capped at a value far beyond any run, so none overflows when the loop
+// converts it to nanoseconds or adds it to a clock reading.
+constexpr double kMaxValue = 1e6;
+
 double positive_or(const config::ParameterSet& p, std::string_view name, double fallback) {
-  return p.has(name) ? p.required_positive(name) : fallback;
+  if (!p.has(name)) return fallback;
+  const double value = p.required_positive(name);
+  if (value > kMaxValue) (void)p.required_in_range<double>(name, 0.0, kMaxValue);  // throws
+  return value;
+}
+
+// The tracker's own rules (tracking::check_tracker_settings) name the field that breaks them;
+// report the error at that parameter's line, or, when it kept its default, at the parameter set
+// that conflicts with it (the defaults are consistent, so one of these is set).
+[[noreturn]] void fail_tracker_rule(const config::ParameterSet& p, const std::string& problem) {
+  constexpr const char* kNames[] = {"shorter_horizons_s",
+                                    "stop_horizon_s",
+                                    "horizon_s",
+                                    "control_period_s",
+                                    "replan_distance_m",
+                                    "k0",
+                                    "k1"};
+  for (const char* name : kNames) {
+    if (problem.find(std::string(": ") + name) != std::string::npos && p.has(name)) {
+      p.fail(*p.find(name), problem);
+    }
+  }
+  for (const char* name : kNames) {
+    if (p.has(name)) p.fail(*p.find(name), problem);
+  }
+  throw config::ConfigError({p.origin(), 0, 0}, "", problem);
 }
 
 void read_tracker(const config::ParameterSet& p, tracking::TrackerSettings& t) {
@@ -40,16 +71,23 @@ void read_tracker(const config::ParameterSet& p, tracking::TrackerSettings& t) {
   }
   t.reference.lookahead_distance_m =
       positive_or(p, "lookahead_distance_m", t.reference.lookahead_distance_m);
-  t.reference.max_lookahead_boxes =
-      p.optional<std::size_t>("max_lookahead_boxes", t.reference.max_lookahead_boxes);
+  if (p.has("max_lookahead_boxes")) {
+    t.reference.max_lookahead_boxes = static_cast<std::size_t>(
+        p.required_in_range<std::int64_t>("max_lookahead_boxes", 1, 1'000'000));
+  }
   t.reference.max_reference_speed =
       positive_or(p, "max_reference_speed", t.reference.max_reference_speed);
   t.replan_distance_m = positive_or(p, "replan_distance_m", t.replan_distance_m);
   t.validator.integrator.fixed_step =
       positive_or(p, "integration_step_s", t.validator.integrator.fixed_step);
-  t.validator.integrator.taylor_order =
-      p.optional<int>("taylor_order", t.validator.integrator.taylor_order);
-  t.validator.integrator.tm_order = p.optional<int>("tm_order", t.validator.integrator.tm_order);
+  // The integrator's own limits (IntegratorSettings): checked here, at the line, rather than
+  // when the first command is validated.
+  if (p.has("taylor_order")) {
+    t.validator.integrator.taylor_order = p.required_in_range<int>("taylor_order", 1, 40);
+  }
+  if (p.has("tm_order")) {
+    t.validator.integrator.tm_order = p.required_in_range<int>("tm_order", 1, 8);
+  }
   if (p.has("containment")) {
     const std::string c = p.required<std::string>("containment");
     if (c == "pose") {
@@ -112,10 +150,7 @@ NodeSettings node_settings_from(const config::ParameterSet& p) {
   try {
     tracking::check_tracker_settings(s.tracker);
   } catch (const std::invalid_argument& e) {
-    // Name the file: the values came from it.
-    const config::Parameter* any = p.find("control_period_s");
-    if (any != nullptr) p.fail(*any, e.what());
-    throw;
+    fail_tracker_rule(p, e.what());
   }
   return s;
 }

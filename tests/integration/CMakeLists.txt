@@ -16,3 +16,4 @@ if(TARGET vtt::demo_monitor)
 endif()
 add_subdirectory(rogue)
 add_subdirectory(faults)  # needs demo_monitor and every node: guarded inside
+add_subdirectory(config_errors)  # bad files given to every executable that reads config
