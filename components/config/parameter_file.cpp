@@ -36,7 +36,8 @@ void collect_blocks(const ConfigNode& map, const std::string& node_path,
         value.fail("expected a mapping of parameter names to values, got " + value.describe());
       }
       ParameterBlock block{node_path, value.location(), {}};
-      flatten(value, "", is_wildcard_pattern(node_path), block.parameters, 0);
+      // Only a block that can reach nodes of other names holds keys those nodes may use.
+      flatten(value, "", reaches_other_node_names(node_path), block.parameters, 0);
       out.push_back(std::move(block));
       continue;
     }
@@ -88,6 +89,13 @@ std::vector<ParameterBlock> read_parameter_file(const std::filesystem::path& fil
 
 bool is_wildcard_pattern(std::string_view pattern) {
   return pattern.find('*') != std::string_view::npos;
+}
+
+bool reaches_other_node_names(std::string_view pattern) {
+  const std::size_t slash = pattern.rfind('/');
+  const std::string_view last =
+      slash == std::string_view::npos ? pattern : pattern.substr(slash + 1);
+  return last.find('*') != std::string_view::npos;
 }
 
 bool node_pattern_matches(std::string_view pattern, std::string_view node_fqn) {

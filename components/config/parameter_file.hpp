@@ -39,6 +39,11 @@ bool node_pattern_matches(std::string_view pattern, std::string_view node_fqn);
 /// True when the pattern contains a wildcard.
 bool is_wildcard_pattern(std::string_view pattern);
 
+/// True when the pattern can match nodes of different names: its last token is `*` or `**`
+/// (`/**`, `/robot1/*`). Such a block may hold parameters meant for another kind of node, so
+/// they are never "unknown"; `/**/plant` names the node, and a typo in it is an error.
+bool reaches_other_node_names(std::string_view pattern);
+
 /// Merges, for the node `node_fqn`, the blocks that match it: blocks with an exact node name
 /// override wildcard blocks wherever they appear (launch_ros's documented rule), and within each
 /// kind a later block (later in the file, or in a later file) overrides an earlier one.

@@ -66,8 +66,8 @@ class ParameterSet {
   }
 
   /// Rejects the first parameter not in `known`, at the line that set it. Parameters from
-  /// wildcard blocks (meant for several nodes) and `use_sim_time` (every ROS 2 node has it) are
-  /// never unknown.
+  /// blocks that can reach nodes of other names (`/**`, `/ns/*`: meant for several kinds of
+  /// node) and `use_sim_time` (every ROS 2 node has it) are never unknown.
   void expect_only(std::initializer_list<std::string_view> known) const;
   void expect_only(const std::vector<std::string_view>& known) const;
 

@@ -20,8 +20,8 @@ struct Parameter {
   std::string name;  ///< dotted name: nested maps `a: {b: 1}` give "a.b"
   ParameterValue value;
   SourceLocation where;
-  /// Set by a wildcard block (`/**`, `/*/node`) shared by several nodes; such parameters are not
-  /// "unknown" for a node that does not use them.
+  /// Set by a block that can reach nodes of other names (`/**`, `/robot1/*`; not `/**/node`,
+  /// which names the node); such parameters are not "unknown" for a node that does not use them.
   bool from_wildcard = false;
 };
 

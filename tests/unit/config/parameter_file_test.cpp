@@ -197,6 +197,24 @@ TEST_F(ParameterFileTest, RangeAndMissingAndUnknownParameters) {
   (void)error;
 }
 
+// The shipped files use `/**/planner:` so namespaced nodes get them: a block that names the node
+// keeps typos errors, unlike `/**` and `/ns/*`, which can reach nodes of other names.
+TEST_F(ParameterFileTest, NodeNamedWildcardBlocksKeepTyposErrors) {
+  const std::string file = write("planner.yaml",
+                                 "/**:\n  ros__parameters:\n    for_all: 1\n"
+                                 "/robot1/*:\n  ros__parameters:\n    for_robot1: 1\n"
+                                 "/**/planner:\n  ros__parameters:\n    period: 1\n    perod: 1\n");
+  const ParameterSet p = load_for("/robot1/planner", {file});
+  expect_config_error([&] { p.expect_only({"period"}); }, file, 10, 12, "perod",
+                      "unknown parameter \"perod\" for node /robot1/planner");
+  EXPECT_NO_THROW(p.expect_only({"period", "perod"}));
+  EXPECT_TRUE(reaches_other_node_names("/**"));
+  EXPECT_TRUE(reaches_other_node_names("/robot1/*"));
+  EXPECT_FALSE(reaches_other_node_names("/**/planner"));
+  EXPECT_FALSE(reaches_other_node_names("/*/planner"));
+  EXPECT_FALSE(reaches_other_node_names("/planner"));
+}
+
 TEST_F(ParameterFileTest, MalformedFilesAreReportedWithFileAndLine) {
   const auto expect_file_error = [&](const std::string& text, int line, int column,
                                      const std::string& key, const std::string& problem) {
