@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../launch/launcher_process.hpp"
@@ -70,6 +71,10 @@ class FaultRun {
   FaultProbe probe_;
   launch::testing::LauncherProcess launch_;
 };
+
+/// The plant's refusals by reason ("late", "old_sequence", ...: plant_topics.hpp refused.*),
+/// only those with a count > 0.
+std::vector<std::pair<std::string, std::uint64_t>> refusals(const msg::DiagnosticStatus& plant);
 
 /// The system clock (ROS time, the ground truth's stamps) now [ns].
 std::int64_t now_ns();

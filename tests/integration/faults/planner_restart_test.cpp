@@ -105,6 +105,14 @@ TEST(PlannerRestarted, TrackerKeepsOneConsistentTube) {
       switched ? "switched to" : "refused", w.old_commands, w.new_commands, checked - outside,
       checked);
   RecordProperty("switched", switched ? "true" : "false");
+  // The plant checks commands against the tube too: no command may fail that check while the
+  // two processes switch (refusals for timing only, as in the demo tests).
+  const auto plant = run.probe().last_status("plant");
+  ASSERT_TRUE(plant.has_value());
+  for (const auto& [reason, n] : refusals(*plant)) {
+    EXPECT_TRUE(reason == "late" || reason == "expired") << reason << " " << n << "\n"
+                                                         << run.context();
+  }
   const demo::RunSummary s = demo::summarize(run.monitor().snapshot());
   EXPECT_EQ(status, 0) << run.context();
   EXPECT_TRUE(s.goal_reached) << run.context();

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "demo_monitor/run_summary.hpp"
 #include "fault_run.hpp"
@@ -26,6 +27,9 @@ constexpr double kPosePeriodS = 0.02;
 constexpr double kLoadMarginS = 0.15;
 constexpr double kStopBoundS = kCommandDeadlineS + kPosePeriodS + kLoadMarginS;
 constexpr double kMovingSpeed = 0.05;  // m/s: the robot was really moving before the fault
+// Refusals for a command's timing: the machine's (a late delivery) or a fault's (a command
+// computed before the plant's safe stop). Any other refusal would mean a wrong command.
+const std::set<std::string> kTimingRefusals = {"late", "expired", "cancelled"};
 
 void record(const char* key, double value) {
   char text[32];
@@ -99,6 +103,9 @@ TEST_P(TrackerKilled, PlantStopsInsideTheTubeAndTheRespawnedTrackerReachesTheGoa
   ASSERT_TRUE(plant.has_value());
   EXPECT_GE(count_in(*plant, std::string(plant_node::status_key::kSafeStops)), 1u);
   EXPECT_GE(count_in(*plant, std::string(plant_node::status_key::kResumes)), 1u);
+  for (const auto& [reason, n] : refusals(*plant)) {
+    EXPECT_EQ(kTimingRefusals.count(reason), 1u) << reason << " " << n << "\n" << run.context();
+  }
   expect_goal_inside_tube(run, status);
 }
 
@@ -160,15 +167,11 @@ TEST(TrackerStalled, SafeStopThenResumeAndStaleCommandsAreRefused) {
   EXPECT_GE(count_in(*plant, std::string(k::kResumes)), 1u);
   // Stale commands of the tracker itself (computed before the stall, sent after it) are refused
   // for their timing; nothing else may be refused.
-  for (const msg::KeyValue& kv : plant->values) {
-    if (kv.key.rfind(refused, 0) != 0) continue;
-    const std::string reason = kv.key.substr(refused.size());
-    const std::uint64_t n = count_in(*plant, kv.key);
-    if (reason != "late" && reason != "expired" && reason != "cancelled" &&
-        reason != "old_sequence") {
-      EXPECT_EQ(n, 0u) << kv.key << "\n" << run.context();
-    }
-    if (n > 0) record(("refused_" + reason).c_str(), static_cast<double>(n));
+  for (const auto& [reason, n] : refusals(*plant)) {
+    EXPECT_TRUE(kTimingRefusals.count(reason) == 1 || reason == "old_sequence")
+        << reason << " " << n << "\n"
+        << run.context();
+    record(("refused_" + reason).c_str(), static_cast<double>(n));
   }
   expect_goal_inside_tube(run, status);
 }
