@@ -86,6 +86,14 @@ PreparedTube TubeCheck::prepare(const msg::Tube& m) const {
     }
     t.boxes.push_back(box);
   }
+  // Tube.msg: the tube leads from its start box to the goal (a rogue tail of the real tube,
+  // containing the robot, would still be none).
+  const StateBox initial = state_box(m.initial);
+  if (!subset_of(initial, t.boxes.front().state)) {
+    out.problem = "box 0 " + box_text(t.boxes.front().state) + " does not contain the start " +
+                  box_text(initial);
+    return out;
+  }
   out.tube = std::move(t);
   return out;
 }

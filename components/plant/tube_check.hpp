@@ -97,7 +97,8 @@ class TubeCheck {
 
   /// Converts a tube sample (edge-validated by the transport) and checks it against the
   /// settings: refused if it has no boxes, a box is empty or not finite, it is in another frame,
-  /// or a box leaves the workspace or meets an obstacle. Reads nothing but the settings, so a
+  /// a box leaves the workspace or meets an obstacle, or its first box does not contain its
+  /// start box `initial`. Reads nothing but the settings, so a
   /// node may run it outside its lock while other calls run (a tube may have 10^5 boxes).
   PreparedTube prepare(const msg::Tube& tube) const;
   /// A new plan id replaces the current tube if the plant's own latest pose (when it has one) is

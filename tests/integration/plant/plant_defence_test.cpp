@@ -15,7 +15,6 @@
 #include "../launch/launcher_process.hpp"
 #include "core/plant/closed_loop.hpp"
 #include "domain_lease.hpp"
-#include "planner/plan_messages.hpp"
 #include "plant_peer.hpp"
 
 namespace vtt::plant_node::testing {
@@ -79,8 +78,7 @@ TEST_P(PlantDefence, RefusesEveryRogueCommandAndKeepsTheRobotInTheTube) {
 
   // 2. The tube; then honest commands every 50 ms, with rogue ones between them.
   const Tube tube = corridor(3);
-  Scenario scenario;
-  peer.send_tube(planner_node::tube_message(scenario, tube, time_from_ns(wall_clock_ns()), "map"));
+  peer.send_tube(corridor_message(tube, wall_clock_ns()));
   ASSERT_TRUE(PlantPeer::wait_until(
       [&] { return peer.count("tube_plan_id") == 3 && !peer.poses().empty(); }, 10))
       << plant->err();

@@ -29,11 +29,7 @@ constexpr double kHalfPi = std::numbers::pi / 2;
 
 Tube corridor(std::uint64_t plan_id = 7) { return testing::corridor(plan_id); }
 
-msg::Tube corridor_message(const Tube& tube) {
-  Scenario scenario;
-  scenario.name = "corridor";
-  return planner_node::tube_message(scenario, tube, time_from_ns(kEpoch), "map");
-}
+msg::Tube corridor_message(const Tube& tube) { return testing::corridor_message(tube, kEpoch); }
 
 /// The scenario's bounds, as the plant process sets them (controller_settings).
 GateLimits gate_limits() {
@@ -182,17 +178,18 @@ TEST(TubeCheck, SwitchesCleanlyToANewPlanButRefusesTubesItCannotTrust) {
   auto install = [&g](const msg::Tube& t) { return g.install_tube(g.prepare_tube(t), pose()); };
   // Each refused with the reason, plan 7 kept and commands still accepted.
   plant::PolylineTubeSpec right = corridor_spec();
-  right.waypoints = {{5.0, 0.5}, {5.0, 9.0}};
+  right.waypoints = {{5.0, 1.0}, {5.0, 9.0}};
   Tube moved = plant::make_polyline_tube(right);
   moved.plan_id = 8;
-  EXPECT_EQ(install(corridor_message(moved)),
-            "refused tube 8 (keeping plan 7): the plant's own pose " + box_text(pose()) +
-                " is in none of its boxes");
+  msg::Tube elsewhere = corridor_message(moved);
+  elsewhere.initial = elsewhere.boxes[0].state;  // a tube from (5, 1): consistent, not ours
+  EXPECT_EQ(install(elsewhere), "refused tube 8 (keeping plan 7): the plant's own pose " +
+                                    box_text(pose()) + " is in none of its boxes");
   msg::Tube nan = corridor_message(corridor(9));
   nan.boxes[3].state.y.upper = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(install(nan).find("refused tube 9 (keeping plan 7): box 3 "), std::string::npos);
   msg::Tube obstacle = corridor_message(corridor(11));
-  obstacle.boxes[20].state.x.upper = 2.6;  // y about 5.5: into the obstacle x [2.5, 3.5] y [0, 6]
+  obstacle.boxes[20].state.x.upper = 2.6;  // y about 6: touches the obstacle x [2.5, 3.5] y [0, 6]
   const std::string through = install(obstacle);
   EXPECT_NE(through.find("refused tube 11 (keeping plan 7): box 20 "), std::string::npos)
       << through;
@@ -201,7 +198,11 @@ TEST(TubeCheck, SwitchesCleanlyToANewPlanButRefusesTubesItCannotTrust) {
   odom.header.frame_id = "odom";
   EXPECT_EQ(install(odom),
             "refused tube 12 (keeping plan 7): frame \"odom\" is not the plant's \"map\"");
-  EXPECT_EQ(g.tube().tubes_refused(), 4u);
+  // The real tube's tail (the robot is in it, but a tube leads from its start box).
+  msg::Tube tail = corridor_message(corridor(14));
+  tail.boxes.erase(tail.boxes.begin());
+  EXPECT_NE(install(tail).find("refused tube 14 (keeping plan 7): box 0 "), std::string::npos);
+  EXPECT_EQ(g.tube().tubes_refused(), 5u);
   EXPECT_EQ(g.tube().plan_id(), 7u);
   EXPECT_TRUE(g.judge(c, kNow, kOwn).accepted());
   // A good new plan replaces it (the robot located by a search of the whole tube); the same
