@@ -14,11 +14,12 @@ function(vtt_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-# CDR -> every message type -> validate(), through Fast DDS's generated decoder (the one the
-# readers run; self-contained: no participant, no network).
+# CDR -> every message type -> validate(), through the vendors' own decoders as their readers
+# run them (self-contained: no participant, no network): Fast DDS's generated code (compiled here,
+# so instrumented) and Cyclone's (dds_stream ops in libddsc), compared with each other.
 vtt_add_fuzzer(vtt_fuzz_messages
   SOURCES message_fuzzer.cpp
-  LIBS vtt::dds_fastdds_types)
+  LIBS vtt::dds_fastdds_types vtt::dds_cyclonedds_types)
 
 # YAML -> every configuration reader. The settings readers are compiled in from their node
 # folders: linking the node libraries would pull in both DDS backends for four small files.

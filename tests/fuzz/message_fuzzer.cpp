@@ -10,6 +10,10 @@
 //    passes the reader but cannot be forwarded, recorded or echoed would be a bug);
 //  - a message that passes validate() survives the round trip unchanged (it has no NaN, so ==
 //    is meaningful), so what the method sees is exactly what was on the wire.
+//  - when Cyclone's decoder (the other vendor's readers) accepts the same bytes too, both
+//    decoders saw the same message (compared as Fast DDS re-encodes it, so NaN compares equal):
+//    in a mixed-vendor system a reader on one vendor must not see another tube or command than
+//    a reader on the other. One accepting what the other rejects is allowed (a dropped sample).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +24,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "dds/cyclonedds/types/cdr.hpp"
 #include "dds/fastdds/types/cdr.hpp"
 #include "dds/messages/traits.hpp"
 
@@ -64,8 +69,22 @@ void check(std::span<const std::uint8_t> payload) {
   }
   const T again = wire::deserialize<T>(first);
   if (wire::serialize(again) != first) violated(type, "re-encoding is not stable");
-  if (kValidated<T> && !problem && !(again == message))
+  if (kValidated<T> && !problem && !(again == message)) {
     violated(type, "valid sample changed in a round trip");
+  }
+  T other;
+  try {
+    other = vtt::dds::cyclonedds::deserialize<T>(payload);
+  } catch (const std::runtime_error&) {
+    return;  // Cyclone's readers drop it
+  }
+  Bytes other_bytes;
+  try {
+    other_bytes = wire::serialize(other);
+  } catch (const std::exception& e) {
+    violated(type, std::string("Cyclone decodes what Fast DDS cannot encode: ") + e.what());
+  }
+  if (other_bytes != first) violated(type, "Fast DDS and Cyclone decode different messages");
 }
 
 using Check = void (*)(std::span<const std::uint8_t>);
