@@ -74,7 +74,8 @@ TEST_P(PlantDefence, RefusesEveryRogueCommandAndKeepsTheRobotInTheTube) {
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("refused.no_tube") == 1; }, 10))
       << plant->err();
   EXPECT_TRUE(peer.poses().empty());
-  EXPECT_GT(peer.truths().size(), 10u);  // the plant runs
+  // The plant runs meanwhile (the ground truth is published with or without a tube).
+  EXPECT_TRUE(PlantPeer::wait_until([&] { return peer.truths().size() > 10; }, 10));
 
   // 2. The tube; then honest commands every 50 ms, with rogue ones between them.
   const Tube tube = corridor(3);
