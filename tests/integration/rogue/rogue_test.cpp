@@ -252,7 +252,9 @@ TEST_P(RogueRun, EveryRogueMessageIsRefusedAndTheRobotStaysInTheRealTube) {
   // The robot is on its way: the real tube is out and the plant has applied commands.
   ASSERT_TRUE(PlantPeer::wait_until(
       [&] {
-        return !watch.tubes().empty() &&
+        // The watch's own command reader may match the tracker later than its status reader
+        // matches the plant (cross-vendor discovery): wait for real commands seen too.
+        return !watch.tubes().empty() && watch.counts().commands >= 5 &&
                watch.count("/plant", plant_node::status_key::kAccepted) >= 25;
       },
       60))
