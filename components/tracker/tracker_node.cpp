@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <ostream>
-#include <thread>
 #include <utility>
 
 #include "plant/ros_time.hpp"
@@ -64,8 +63,12 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
   pose_.emplace(participant_.create_reader<msg::StateEnclosure>(
       identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_deadline_s),
       [this](const msg::StateEnclosure& p, const dds::SampleInfo&) {
-        const std::lock_guard lock(mutex_);
-        loop_.on_pose(p, plant_node::wall_clock_ns());
+        {
+          const std::lock_guard lock(mutex_);
+          loop_.on_pose(p, plant_node::wall_clock_ns());
+          pose_arrived_ = true;
+        }
+        wake_.notify_one();
       },
       std::move(events), TopicNaming::kRaw));
   graph_.add(*tube_);
@@ -81,6 +84,15 @@ msg::DiagnosticArray TrackerNode::status(std::int64_t now_ns) const {
   msg::DiagnosticArray a = loop_.status(node_name_, now_ns);
   intake_.add_status(a.status.front());
   return a;
+}
+
+void TrackerNode::wait_for_pose() {
+  // Woken by the pose callback, so a command leaves as soon as its pose is in (polling every
+  // millisecond cost ~0.5 ms of pose-to-command latency, BENCHMARKS.md); the timeout keeps the
+  // loop's own clock (timeouts, status) and the stop flag, set from a signal handler, in view.
+  std::unique_lock lock(mutex_);
+  wake_.wait_for(lock, std::chrono::milliseconds(1), [this] { return pose_arrived_; });
+  pose_arrived_ = false;
 }
 
 int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
@@ -119,7 +131,7 @@ int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostr
       out << "max_run_time_s reached (" << loop_.state_text() << ")" << std::endl;
       return loop_.arrived() ? 0 : 1;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    wait_for_pose();
   }
   {
     const std::lock_guard lock(mutex_);

@@ -1,10 +1,11 @@
 #pragma once
 /// The tracker process: TrackerLoop behind DDS (topics: tracker_topics.hpp).
 ///
-/// Threads: run() polls the loop every millisecond (a new pose is processed within 1 ms of its
-/// arrival) and publishes commands, markers and status; the tube and pose readers' callbacks
+/// Threads: run() ticks the loop when the pose callback wakes it (at the latest every
+/// millisecond) and publishes commands, markers and status; the tube and pose readers' callbacks
 /// (vendor threads) only store the newest sample. One mutex guards the loop.
 #include <atomic>
+#include <condition_variable>
 #include <iosfwd>
 #include <mutex>
 #include <optional>
@@ -37,12 +38,16 @@ class TrackerNode {
  private:
   /// The loop's status plus the intake's keys. Precondition: mutex_ held.
   msg::DiagnosticArray status(std::int64_t now_ns) const;
+  /// Returns when a pose arrived since the last call, or after 1 ms.
+  void wait_for_pose();
 
   NodeSettings settings_;
   std::string node_name_;
-  std::mutex mutex_;  // guards loop_, intake_ and pending_
+  std::mutex mutex_;              // guards loop_, intake_, pending_ and pose_arrived_
+  std::condition_variable wake_;  // the pose callback wakes run()
+  bool pose_arrived_ = false;
   TrackerLoop loop_;
-  TubeIntake intake_;  // refuses a tube before loop_ sees it (tube_intake.hpp)
+  TubeIntake intake_;                 // refuses a tube before loop_ sees it (tube_intake.hpp)
   std::vector<std::string> pending_;  // log lines from the callbacks
   dds::QosProfiles qos_;
   dds::Participant participant_;
