@@ -1,26 +1,10 @@
 #include "planner/planner_settings.hpp"
 
-#include <filesystem>
+#include "config/path_parameter.hpp"
 
 namespace vtt::planner_node {
 
-namespace {
-
-/// A path parameter: relative paths are relative to the folder of the file that set them.
-std::string path_parameter(const config::ParameterSet& p, std::string_view name, bool required) {
-  const config::Parameter* parameter = p.find(name);
-  if (parameter == nullptr) return required ? p.required<std::string>(name) : std::string();
-  std::string value = p.required<std::string>(name);
-  if (value.empty()) {
-    if (required) p.fail(*parameter, "expected a file path, got an empty string");
-    return value;
-  }
-  const std::filesystem::path path(value);
-  if (path.is_absolute() || parameter->where.file.empty()) return value;
-  return (std::filesystem::path(parameter->where.file).parent_path() / path).lexically_normal();
-}
-
-}  // namespace
+using config::path_parameter;
 
 PlannerSettings planner_settings_from(const config::ParameterSet& p) {
   p.expect_only({"scenario_file", "qos_file", "frame_id", "seed", "max_time_s", "max_iterations",

@@ -1,28 +1,20 @@
 #include "plant/plant_settings.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "config/path_parameter.hpp"
 #include "core/interval/box.hpp"
 #include "plant/ros_time.hpp"
 
 namespace vtt::plant_node {
 
-namespace {
+using config::path_parameter;
 
-/// A path parameter: relative paths are relative to the folder of the file that set them.
-std::string path_parameter(const config::ParameterSet& p, std::string_view name) {
-  const config::Parameter* parameter = p.find(name);
-  std::string value = p.required<std::string>(name);
-  if (value.empty()) p.fail(*parameter, "expected a file path, got an empty string");
-  const std::filesystem::path path(value);
-  if (path.is_absolute() || parameter->where.file.empty()) return value;
-  return (std::filesystem::path(parameter->where.file).parent_path() / path).lexically_normal();
-}
+namespace {
 
 // Durations are capped so that every one converts to int64 nanoseconds (seconds_to_ns) with room
 // to add them to a clock reading; 10^6 s is far beyond any run.

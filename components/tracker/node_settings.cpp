@@ -1,24 +1,17 @@
 #include "tracker/node_settings.hpp"
 
 #include <cstdint>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "config/path_parameter.hpp"
+
 namespace vtt::tracker_node {
 
-namespace {
+using config::path_parameter;
 
-/// A path parameter: relative paths are relative to the folder of the file that set them.
-std::string path_parameter(const config::ParameterSet& p, std::string_view name) {
-  const config::Parameter* parameter = p.find(name);
-  std::string value = p.required<std::string>(name);
-  if (value.empty()) p.fail(*parameter, "expected a file path, got an empty string");
-  const std::filesystem::path path(value);
-  if (path.is_absolute() || parameter->where.file.empty()) return value;
-  return (std::filesystem::path(parameter->where.file).parent_path() / path).lexically_normal();
-}
+namespace {
 
 // Durations and lengths are capped at a value far beyond any run, so none overflows when the loop
 // converts it to nanoseconds or adds it to a clock reading.
