@@ -400,10 +400,15 @@ TEST(Ros2NodesNamespaceTest, TwoRobotsOnOneDomainStayInTheirNamespaces) {
   }
 
   // Both robots reach the goal, each on commands its plant accepted from its own tracker.
+  // Read until both planners' statuses are in too: they publish once a second while trackers
+  // and plants publish many times a second, so one echo of 30 samples may hold none of them.
   std::map<std::string, StatusValues> statuses;
+  auto complete = [&] {
+    return goal_reached(statuses, "/robot1/plant") && goal_reached(statuses, "/robot2/plant") &&
+           statuses.count("/robot1/planner") != 0 && statuses.count("/robot2/planner") != 0;
+  };
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(300);
-  while (!(goal_reached(statuses, "/robot1/plant") && goal_reached(statuses, "/robot2/plant")) &&
-         std::chrono::steady_clock::now() < end) {
+  while (!complete() && std::chrono::steady_clock::now() < end) {
     take_statuses(ros(d, {"topic", "echo", "/diagnostics", "--count", "30", "--timeout", "20"}),
                   statuses);
   }
