@@ -115,11 +115,14 @@ msg::MarkerArray tracker_markers(const tracking::CycleReport& report, const Stat
   box.color = {0.0F, 0.8F, 0.0F, 1.0F};
   add_outline(box, pose);
   a.markers.push_back(std::move(box));
-  msg::Marker ref = marker("reference", msg::Marker::kSphereList, stamp_ns, frame_id);
-  ref.scale = {0.04, 0.04, 0.04};
-  ref.color = {1.0F, 0.0F, 0.0F, 1.0F};
-  ref.points.push_back({report.reference.z[0], report.reference.z[1], 0.0});
-  a.markers.push_back(std::move(ref));
+  // Only a cycle that tried a moving command has a reference point (no dot at the origin).
+  if (report.reference) {
+    msg::Marker ref = marker("reference", msg::Marker::kSphereList, stamp_ns, frame_id);
+    ref.scale = {0.04, 0.04, 0.04};
+    ref.color = {1.0F, 0.0F, 0.0F, 1.0F};
+    ref.points.push_back({report.reference->z[0], report.reference->z[1], 0.0});
+    a.markers.push_back(std::move(ref));
+  }
   if (tracker.spline()) {
     msg::Marker line = marker("spline", msg::Marker::kLineStrip, stamp_ns, frame_id);
     line.scale.x = 0.01;

@@ -177,7 +177,7 @@ bool Tracker::try_moving(const SplinePlan& plan, const FlatState& x, const State
                          bool with_full, FallbackLevel first, CycleReport& report) {
   // Reference half a period into the command: the middle of the zero-order hold.
   report.reference = plan.spline.at(t_s - plan.t0_s + 0.5 * settings_.control_period_s);
-  const Control c = feedback_.control(x, report.reference, settings_.control_period_s);
+  const Control c = feedback_.control(x, *report.reference, settings_.control_period_s);
   if (with_full &&
       try_command(e, t_s, c.v, c.u, settings_.horizon_s, plan.target_box, first, report)) {
     return true;

@@ -84,10 +84,12 @@ struct CycleReport {
   CycleStatus status = CycleStatus::kHolding;
   std::optional<TrackerCommand> command;
   FallbackLevel level = FallbackLevel::kNone;
-  std::size_t box = 0;      ///< the robot's tube box
-  StateBox predicted;       ///< enclosure at t_s (if the prefix was validated)
-  FlatReference reference;  ///< the spline's reference point used (if tracking)
-  std::string reason;       ///< why the levels failed (first failing candidate)
+  std::size_t box = 0;  ///< the robot's tube box
+  StateBox predicted;   ///< enclosure at t_s (if the prefix was validated)
+  /// The spline's reference point of the last moving candidate tried; none when no moving
+  /// command was tried (lost, arrived, model violation, a stop without a tube box).
+  std::optional<FlatReference> reference;
+  std::string reason;  ///< why the levels failed (first failing candidate)
 };
 
 struct TrackerCounters {
