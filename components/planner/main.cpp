@@ -19,6 +19,9 @@ local, depth 1, so late joiners get it), the rviz scene (obstacles, goal, tube) 
 visualization_msgs/MarkerArray on /vtt/planner/markers, and its status on /diagnostics. Stays
 alive until SIGINT/SIGTERM (or exit_after_s) so the tube remains available.
 
+Topic names are relative ROS names, shown here in the default namespace: with
+`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
+
 Usage: vtt_planner [--scenario FILE] [--save-tube FILE] [--dry-run]
                    [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                    [--ros-args --params-file config/planner.yaml -p name:=value -r from:=to ...]

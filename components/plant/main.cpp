@@ -18,6 +18,9 @@ commands from /vtt/cmd inside their validity window, refuses late, expired, out-
 non-finite and old commands, brakes at once when commands stop, and reports on /diagnostics.
 The true state leaves the process only on /vtt/debug/ground_truth (tests and figures).
 
+Topic names are relative ROS names, shown here in the default namespace: with
+`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
+
 Usage: vtt_plant [--scenario FILE] [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                  [--ros-args --params-file config/plant.yaml -p name:=value -r from:=to ...]
 

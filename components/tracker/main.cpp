@@ -23,6 +23,9 @@ malformed, in another frame, without its start in its first box, or with a box o
 scenario's workspace or meeting one of its obstacles is refused (log line and /diagnostics keys
 tubes_refused_at_intake, last_tube_intake_refusal) and the tube in use is kept.
 
+Topic names are relative ROS names, shown here in the default namespace: with
+`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
+
 Usage: vtt_tracker [--scenario FILE] [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                    [--ros-args --params-file config/tracker.yaml -p name:=value -r from:=to ...]
 
