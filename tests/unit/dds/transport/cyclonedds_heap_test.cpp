@@ -4,9 +4,9 @@
 // do not grow. A missing dds_return_loan, dds_sample_free or listener/QoS delete leaks at least
 // one malloc chunk (>= 32 bytes) per sample, i.e. >= 128 kB over kSamples; the slack allows a
 // few kB of Cyclone's own bookkeeping. The vtt_tracker's RSS growth on Cyclone in
-// vtt_bench_latency is not a heap leak (its heap is flat, the growth is Cyclone's 1 MiB receive
-// buffer paged in as builtin liveliness messages are kept in it); this test pins the part that
-// is ours.
+// vtt_bench_latency is not a heap leak (its heap is flat, the growth is Cyclone's receive buffer
+// paged in as builtin liveliness messages are kept in it, see cyclonedds_domain.hpp); this test
+// pins the part that is ours.
 #include <gtest/gtest.h>
 #include <malloc.h>
 
