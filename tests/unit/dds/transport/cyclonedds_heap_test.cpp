@@ -1,9 +1,9 @@
 // The Cyclone DDS backend gives back everything it allocates per sample: over thousands of
 // samples written (to_wire strings and sequences), taken as loans, converted (from_wire) and
 // delivered in one process, the bytes malloc has handed out (mallinfo2().uordblks, all arenas)
-// do not grow. A missing dds_return_loan, dds_sample_free or listener/QoS delete leaks at least
-// one malloc chunk (>= 32 bytes) per sample, i.e. >= 128 kB over kSamples; the slack allows a
-// few kB of Cyclone's own bookkeeping. The vtt_tracker's RSS growth on Cyclone in
+// do not grow. A missing dds_return_loan or dds_sample_free (or any per-sample copy left behind)
+// leaks at least one malloc chunk (>= 32 bytes) per sample, i.e. >= 128 kB over kSamples; the slack
+// allows a few kB of Cyclone's own bookkeeping. The vtt_tracker's RSS growth on Cyclone in
 // vtt_bench_latency is not a heap leak (its heap is flat, the growth is Cyclone's receive buffer
 // paged in as builtin liveliness messages are kept in it, see cyclonedds_domain.hpp); this test
 // pins the part that is ours.
