@@ -243,14 +243,26 @@ TEST_F(Ros2NodesTest, TopicsTypesHashesAndEcho) {
     }
   }
   // Type, hash, QoS, and which nodes' endpoints: the publisher and subscribers of each link.
+  // The tube is reliable (late joiners, every box), pose and command best effort (config/qos:
+  // only the newest sample matters, a lost one must not hold the next back).
   struct Link {
-    std::string topic, type, durability, writer;
+    std::string topic, type, reliability, durability, writer;
     std::vector<std::string> readers;
   };
   for (const Link& l : std::vector<Link>{
-           {"/vtt/tube", "vtt_msgs/msg/Tube", "TRANSIENT_LOCAL", "planner", {"tracker", "plant"}},
-           {"/vtt/pose", "vtt_msgs/msg/StateEnclosure", "VOLATILE", "plant", {"tracker"}},
-           {"/vtt/cmd", "vtt_msgs/msg/Command", "VOLATILE", "tracker", {"plant"}}}) {
+           {"/vtt/tube",
+            "vtt_msgs/msg/Tube",
+            "RELIABLE",
+            "TRANSIENT_LOCAL",
+            "planner",
+            {"tracker", "plant"}},
+           {"/vtt/pose",
+            "vtt_msgs/msg/StateEnclosure",
+            "BEST_EFFORT",
+            "VOLATILE",
+            "plant",
+            {"tracker"}},
+           {"/vtt/cmd", "vtt_msgs/msg/Command", "BEST_EFFORT", "VOLATILE", "tracker", {"plant"}}}) {
     const auto info = ros(domain(), {"topic", "info", "-v", l.topic});
     const std::string text = ::testing::PrintToString(info);
     const long endpoints = 1 + static_cast<long>(l.readers.size());
@@ -261,7 +273,7 @@ TEST_F(Ros2NodesTest, TopicsTypesHashesAndEcho) {
     EXPECT_EQ(count_of(info, "Node name: " + l.writer), 1) << text;
     for (const auto& r : l.readers) EXPECT_EQ(count_of(info, "Node name: " + r), 1) << text;
     EXPECT_EQ(count_of(info, "Node namespace: /"), endpoints) << text;
-    EXPECT_EQ(count_of(info, "  Reliability: RELIABLE"), endpoints) << text;
+    EXPECT_EQ(count_of(info, "  Reliability: " + l.reliability), endpoints) << text;
     EXPECT_EQ(count_of(info, "  Durability: " + l.durability), endpoints) << text;
   }
   const auto markers = ros(domain(), {"topic", "info", "-v", "/vtt/planner/markers"});

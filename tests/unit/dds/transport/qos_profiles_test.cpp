@@ -143,6 +143,16 @@ TEST(QosProfiles, ShippedFileLoads) {
   EXPECT_EQ(p.at("sensor_data").reliability, Reliability::kBestEffort);
   EXPECT_EQ(p.at("sensor_data").history_depth, 5);
   EXPECT_EQ(p.at("discovery_info").history_depth, 1);
+  // Pose and command: best effort, newest sample only, so a lost one costs one control period
+  // and never holds the next back until a repair (config/qos/vtt.yaml).
+  for (const char* name : {"pose", "command"}) {
+    EXPECT_EQ(p.at(name).reliability, Reliability::kBestEffort) << name;
+    EXPECT_EQ(p.at(name).history, HistoryKind::kKeepLast) << name;
+    EXPECT_EQ(p.at(name).history_depth, 1) << name;
+    EXPECT_EQ(p.at(name).durability, Durability::kVolatile) << name;
+    EXPECT_TRUE(p.at(name).deadline.has_value()) << name;
+  }
+  EXPECT_EQ(p.at("status").reliability, Reliability::kReliable);
 }
 
 TEST(Duration, Parses) {
