@@ -100,6 +100,13 @@ void TrackerLoop::locate_first_pose(const StateBox& pose, TickOutput& out) {
   }
 }
 
+bool TrackerLoop::pose_in_time(std::int64_t now_ns) const {
+  if (!pose_) return false;
+  const std::int64_t period = plant_node::seconds_to_ns(settings_.tracker.control_period_s);
+  const std::int64_t lead = plant_node::seconds_to_ns(settings_.min_lead_s);
+  return now_ns + lead <= plant_node::to_ns(pose_->header.stamp) + period;
+}
+
 TickOutput TrackerLoop::tick(std::int64_t now_ns) {
   TickOutput out;
   if (!tracker_ || !pose_) return out;
@@ -132,7 +139,7 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
   }
   if (!located_) locate_first_pose(pose, out);
   const auto c0 = std::chrono::steady_clock::now();
-  const tracking::CycleReport r = tracker_->cycle(pose, seconds(t_p), seconds(t_s));
+  tracking::CycleReport r = tracker_->cycle(pose, seconds(t_p), seconds(t_s));
   counters_.last_cycle_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count();
   state_ = tracking::to_string(r.status);
@@ -144,10 +151,17 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
     last_start_ns_ = t_s;
     ++counters_.commands;
   }
-  out.markers = tracker_markers(r, pose, *tracker_, now_ns, settings_.frame_id);
   if (r.status == tracking::CycleStatus::kArrived) out.log.push_back("goal reached: stopped");
   if (r.status == tracking::CycleStatus::kModelViolation) out.warnings.push_back(state_);
+  markers_due_ = CycleMarkers{std::move(r), pose, now_ns};
   return out;
+}
+
+std::optional<msg::MarkerArray> TrackerLoop::take_markers() {
+  if (!markers_due_ || !tracker_) return std::nullopt;
+  const CycleMarkers m = std::move(*markers_due_);
+  markers_due_.reset();
+  return tracker_markers(m.report, m.pose, *tracker_, m.stamp_ns, settings_.frame_id);
 }
 
 msg::DiagnosticArray TrackerLoop::status(const std::string& node_name,

@@ -18,6 +18,10 @@
 ///
 /// A missed pose deadline (DDS) is counted and said once per silence (a warning), until a pose
 /// arrives again.
+///
+/// Not thread-safe: the node calls it under one mutex (tracker_node.hpp). The rviz markers of a
+/// cycle are built by take_markers(), not by tick(), so that a caller can send the command first
+/// (building them took tens of microseconds of pose-to-command latency).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -32,7 +36,6 @@ namespace vtt::tracker_node {
 
 struct TickOutput {
   std::optional<msg::Command> command;
-  std::optional<msg::MarkerArray> markers;
   std::vector<std::string> log;       ///< information
   std::vector<std::string> warnings;  ///< problems
 };
@@ -58,8 +61,15 @@ class TrackerLoop {
   /// The pose reader's deadline passed without a pose (DDS event).
   void on_pose_deadline_missed();
 
+  /// True if the newest pose's command can still start one control period after the pose's
+  /// stamp (now_ns + min_lead <= stamp + period). A pose that came late (a burst repaired by
+  /// the reliable protocol) is left to a later tick, which acts on the newest pose only.
+  bool pose_in_time(std::int64_t now_ns) const;
   /// Runs one cycle if a new pose is there (see the file comment).
   TickOutput tick(std::int64_t now_ns);
+  /// The rviz markers of the newest cycle not taken yet (stamped with that cycle's time), or
+  /// nothing. The spline shown is the tracker's current one.
+  std::optional<msg::MarkerArray> take_markers();
 
   /// /diagnostics status named `node_name`.
   msg::DiagnosticArray status(const std::string& node_name, std::int64_t stamp_ns) const;
@@ -92,6 +102,12 @@ class TrackerLoop {
   bool timed_out_ = false;
   std::int64_t last_start_ns_ = 0;
   std::string state_ = "waiting for a tube";
+  struct CycleMarkers {  // what take_markers() needs of the newest cycle
+    tracking::CycleReport report;
+    StateBox pose;
+    std::int64_t stamp_ns = 0;
+  };
+  std::optional<CycleMarkers> markers_due_;
   LoopCounters counters_;
 };
 

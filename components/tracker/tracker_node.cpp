@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ostream>
+#include <thread>
 #include <utility>
 
 #include "plant/ros_time.hpp"
@@ -60,16 +61,13 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
     const std::lock_guard lock(mutex_);
     loop_.on_pose_deadline_missed();
   };
+  events.error = [this](const std::string& what) {  // e.g. a failed take: said, not fatal
+    const std::lock_guard lock(mutex_);
+    pending_warnings_.push_back("pose reader: " + what);
+  };
   pose_.emplace(participant_.create_reader<msg::StateEnclosure>(
       identity.dds_topic(kPoseTopic), with_deadline(qos_.at("pose"), settings.pose_deadline_s),
-      [this](const msg::StateEnclosure& p, const dds::SampleInfo&) {
-        {
-          const std::lock_guard lock(mutex_);
-          loop_.on_pose(p, plant_node::wall_clock_ns());
-          pose_arrived_ = true;
-        }
-        wake_.notify_one();
-      },
+      [this](const msg::StateEnclosure& p, const dds::SampleInfo&) { on_pose(p); },
       std::move(events), TopicNaming::kRaw));
   graph_.add(*tube_);
   graph_.add(*pose_);
@@ -86,13 +84,41 @@ msg::DiagnosticArray TrackerNode::status(std::int64_t now_ns) const {
   return a;
 }
 
-void TrackerNode::wait_for_pose() {
-  // Woken by the pose callback, so a command leaves as soon as its pose is in (polling every
-  // millisecond cost ~0.5 ms of pose-to-command latency, BENCHMARKS.md); the timeout keeps the
-  // loop's own clock (timeouts, status) and the stop flag, set from a signal handler, in view.
+void TrackerNode::on_pose(const msg::StateEnclosure& pose) {
   std::unique_lock lock(mutex_);
-  wake_.wait_for(lock, std::chrono::milliseconds(1), [this] { return pose_arrived_; });
-  pose_arrived_ = false;
+  if (failure_) return;
+  try {
+    // One lock for both: run() cannot tick between them, so this pose's cycle runs here and
+    // only here (tick() computes nothing twice for one pose). The command is the one the core
+    // tracker's validated check passed, exactly as when run() made it. A late pose (one of a
+    // burst the reliable protocol repaired) is left to run(), which acts on the newest only:
+    // a cycle per stale pose here would delay the newest pose's command.
+    const std::int64_t now = plant_node::wall_clock_ns();
+    loop_.on_pose(pose, now);
+    if (!loop_.pose_in_time(now)) return;
+    TickOutput tick = loop_.tick(now);
+    keep_log(tick);
+    send(lock, tick.command);
+  } catch (const std::exception& e) {
+    // As a failure in run()'s own cycle: the process exits 1 (the vendor thread must not see it).
+    if (!lock.owns_lock()) lock.lock();
+    failure_ = std::string("pose callback: ") + e.what();
+  }
+}
+
+void TrackerNode::send(std::unique_lock<std::mutex>& loop_lock,
+                       const std::optional<msg::Command>& command) {
+  if (!command) return;
+  // Hand over hand: whoever computed a command first writes it first (the pose callback and
+  // run() may both compute), and the loop is not held while the vendor serialises and sends.
+  const std::lock_guard write(write_mutex_);
+  loop_lock.unlock();
+  command_.write(*command);
+}
+
+void TrackerNode::keep_log(TickOutput& tick) {
+  for (std::string& l : tick.log) pending_.push_back(std::move(l));
+  for (std::string& l : tick.warnings) pending_warnings_.push_back(std::move(l));
 }
 
 int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
@@ -107,31 +133,44 @@ int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostr
       << " s, horizon " << settings_.tracker.horizon_s << " s" << std::endl;
   while (!stop.load()) {
     const std::int64_t now = plant_node::wall_clock_ns();
-    TickOutput tick;
     std::vector<std::string> log;
+    std::vector<std::string> warnings;
+    std::optional<msg::MarkerArray> markers;
     std::optional<msg::DiagnosticArray> status;
+    std::optional<std::string> failure;
     {
-      const std::lock_guard lock(mutex_);
-      tick = loop_.tick(now);
+      std::unique_lock lock(mutex_);
+      // Timeouts and warnings; a cycle only for a pose the callback could not use (it came
+      // before the tube). Markers of the newest cycle, built after its command was sent.
+      TickOutput tick = loop_.tick(now);
+      keep_log(tick);
+      markers = loop_.take_markers();
       log = std::exchange(pending_, {});
+      warnings = std::exchange(pending_warnings_, {});
+      failure = failure_;
       if (now >= next_status) {
         status = this->status(now);
         next_status = now + status_period;
       }
+      send(lock, tick.command);
     }
-    if (tick.command) command_.write(*tick.command);
-    if (tick.markers) markers_.write(*tick.markers);
+    if (markers) markers_.write(*markers);
     if (status) status_.write(*status);
     for (const std::string& l : log) out << l << std::endl;
-    for (const std::string& l : tick.log) out << l << std::endl;
-    for (const std::string& l : tick.warnings) err << "warning: " << l << std::endl;
+    for (const std::string& l : warnings) err << "warning: " << l << std::endl;
+    if (failure) {
+      err << "error: " << *failure << std::endl;
+      return 1;
+    }
     if (give_up > 0 && now >= give_up) {
       const std::lock_guard lock(mutex_);
       status_.write(this->status(now));
       out << "max_run_time_s reached (" << loop_.state_text() << ")" << std::endl;
       return loop_.arrived() ? 0 : 1;
     }
-    wait_for_pose();
+    // The loop's own clock: 1 ms bounds the delay of the pose timeout, markers and the stop
+    // flag (set from a signal handler); commands for new poses do not wait for it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   {
     const std::lock_guard lock(mutex_);

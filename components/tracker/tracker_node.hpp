@@ -1,15 +1,22 @@
 #pragma once
 /// The tracker process: TrackerLoop behind DDS (topics: tracker_topics.hpp).
 ///
-/// Threads: run() ticks the loop when the pose callback wakes it (at the latest every
-/// millisecond) and publishes commands, markers and status; the tube and pose readers' callbacks
-/// (vendor threads) only store the newest sample. One mutex guards the loop.
+/// Threads: the pose callback (a vendor delivery thread) runs the cycle for its pose and writes
+/// the command at once, as a ping-pong echo answers from its callback: handing the pose to
+/// another thread cost a wake-up (~35-50 us median on the 2-core machine, BENCHMARKS.md). run()
+/// ticks the loop every millisecond for its own clock (pose timeout, a pose that came before
+/// its tube or too late for a command one period after it, of which it takes the newest), the
+/// stop flag and the status, and publishes markers, status and log lines; the
+/// tube callback only hands the tube to the loop. One mutex (mutex_) guards the loop and the
+/// intake, so the tracker's logic runs on one thread at a time whichever thread calls it, and
+/// each thread sees the state the previous one left (the mutex orders them). Commands leave in
+/// the order they were computed (hand-over-hand to write_mutex_, see send()).
 #include <atomic>
-#include <condition_variable>
 #include <iosfwd>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/node_identity.hpp"
 #include "core/scenario/scenario.hpp"
@@ -38,17 +45,23 @@ class TrackerNode {
  private:
   /// The loop's status plus the intake's keys. Precondition: mutex_ held.
   msg::DiagnosticArray status(std::int64_t now_ns) const;
-  /// Returns when a pose arrived since the last call, or after 1 ms.
-  void wait_for_pose();
+  /// The pose callback: the loop's cycle for this pose, its command written before returning.
+  void on_pose(const msg::StateEnclosure& pose);
+  /// Writes `command` (if any) after the loop's lock is released, in the order of computation:
+  /// takes write_mutex_ before releasing `loop_lock` (a lock on mutex_).
+  void send(std::unique_lock<std::mutex>& loop_lock, const std::optional<msg::Command>& command);
+  /// Moves a tick's log lines and warnings to pending_ for run() to print. Precondition: mutex_.
+  void keep_log(TickOutput& tick);
 
   NodeSettings settings_;
   std::string node_name_;
-  std::mutex mutex_;              // guards loop_, intake_, pending_ and pose_arrived_
-  std::condition_variable wake_;  // the pose callback wakes run()
-  bool pose_arrived_ = false;
+  std::mutex mutex_;        // guards loop_, intake_, pending_, pending_warnings_ and failure_
+  std::mutex write_mutex_;  // held while a command is written; taken before mutex_ is released
   TrackerLoop loop_;
-  TubeIntake intake_;                 // refuses a tube before loop_ sees it (tube_intake.hpp)
-  std::vector<std::string> pending_;  // log lines from the callbacks
+  TubeIntake intake_;                          // refuses a tube before loop_ sees it
+  std::vector<std::string> pending_;           // log lines from the callbacks
+  std::vector<std::string> pending_warnings_;  // warnings from the callbacks
+  std::optional<std::string> failure_;         // the pose callback failed: run() exits 1
   dds::QosProfiles qos_;
   dds::Participant participant_;
   ros2::NodeGraph graph_;  // ros_discovery_info: `ros2 node info` lists every endpoint below

@@ -169,5 +169,57 @@ TEST(TrackerLoop, SaysAMissedPoseDeadlineOncePerSilence) {
   EXPECT_EQ(loop.counters().pose_deadline_misses, 4U);
 }
 
+// The node runs a pose's cycle in the pose callback, at the pose's arrival, rather than at the
+// run loop's next tick (tracker_node.hpp): the command must not depend on which of the two runs
+// it. Two loops get the same poses; one ticks at each arrival, the other 0.9 ms later, and each
+// command is the same but for its header stamp (the time it was made). The markers of a cycle
+// come once, after it, built on demand.
+TEST(TrackerLoop, ACommandMadeAtThePosesArrivalIsTheOneTheLoopWouldMakeLater) {
+  TrackerLoop at_arrival(settings(), scenario(), kEpoch);
+  TrackerLoop later(settings(), scenario(), kEpoch);
+  at_arrival.on_tube(tube_message(corridor(1.0), 3));
+  later.on_tube(tube_message(corridor(1.0), 3));
+  EXPECT_FALSE(at_arrival.take_markers().has_value());  // no cycle yet
+  plant::DubinsPlant p(Eigen::Vector3d(1.0, 1.0, 1.5707963),
+                       plant::DisturbanceSource({0.02, 0.02}, plant::DisturbanceMode::kUniform, 5));
+  plant::PoseSensor sensor({0.02, 0.02, 0.01}, 6);
+  std::int64_t now = kEpoch;
+  int compared = 0;
+  for (std::uint64_t seq = 1; seq <= 60; ++seq, now += kPeriod) {
+    p.advance_to(seconds(now));
+    const StateBox b = sensor.measure(p.state());
+    msg::StateEnclosure pose;
+    pose.header.stamp = plant_node::time_from_ns(now);
+    pose.seq = seq;
+    pose.box = {wire(b(0)), wire(b(1)), wire(b(2))};
+    const std::int64_t arrival = now + 300'000;
+    at_arrival.on_pose(pose, arrival);
+    later.on_pose(pose, arrival);
+    ASSERT_TRUE(at_arrival.pose_in_time(arrival));
+    EXPECT_FALSE(at_arrival.pose_in_time(now + kPeriod - 1'000'000));  // min_lead_s 2 ms
+    const TickOutput a = at_arrival.tick(arrival);
+    const TickOutput l = later.tick(arrival + 900'000);
+    EXPECT_FALSE(at_arrival.tick(arrival + 900'000).command.has_value());  // one per pose
+    ASSERT_EQ(a.command.has_value(), l.command.has_value()) << seq;
+    const std::optional<msg::MarkerArray> m = at_arrival.take_markers();
+    ASSERT_TRUE(m.has_value()) << seq;
+    EXPECT_EQ(m->markers.front().action, msg::Marker::kDeleteAll);
+    EXPECT_EQ(plant_node::to_ns(m->markers.front().header.stamp), arrival);
+    EXPECT_FALSE(at_arrival.take_markers().has_value());  // taken
+    if (!a.command) continue;
+    msg::Command c = *l.command;
+    EXPECT_EQ(plant_node::to_ns(a.command->header.stamp), arrival);
+    EXPECT_EQ(plant_node::to_ns(c.header.stamp), arrival + 900'000);
+    EXPECT_EQ(plant_node::to_ns(c.start), now + kPeriod);  // both in time
+    c.header.stamp = a.command->header.stamp;
+    EXPECT_EQ(*a.command, c) << "pose " << seq;
+    ++compared;
+    p.submit({c.v, c.u, seconds(plant_node::to_ns(c.start)),
+              static_cast<double>(plant_node::to_ns(c.horizon)) * 1e-9});
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_EQ(at_arrival.counters().commands, later.counters().commands);
+}
+
 }  // namespace
 }  // namespace vtt::tracker_node
