@@ -23,6 +23,7 @@
 #include "latency_options.hpp"
 #include "latency_plant_peer.hpp"
 #include "latency_process.hpp"
+#include "latency_stall_probe.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace vtt::bench {
@@ -39,8 +40,10 @@ constexpr double kTargetSlackUs = 50.0;
 // Enclosure steps of the tracker's commands with config/tracker.yaml (horizon 0.1 s in 0.02 s
 // integration steps): sizes ddsperf's samples, which run before the mixes measure the real size.
 constexpr std::size_t kExpectedSteps = 5;
-constexpr int kRtPriority = 10;  // --rt: SCHED_FIFO, above every SCHED_OTHER process  // issue 7:
-                                 // tracker compute + 50 us over ping-pong
+constexpr int kRtPriority = 10;                 // --rt: SCHED_FIFO, above every SCHED_OTHER process
+constexpr std::int64_t kPeriodNs = 10'000'000;  // kPeriodS: a stall longer is a missed period
+// The stall probe above everything the benchmark runs, --rt or not: it measures the machine.
+constexpr int kStallProbePriority = kRtPriority + 20;
 
 std::optional<double> quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nullopt;
@@ -76,6 +79,11 @@ struct MixResult {
   long tracker_hwm_kb = -1, tracker_rss_first_kb = -1, tracker_rss_last_kb = -1;
   long echo_hwm_kb = -1, bench_hwm_kb = -1;
   int tracker_exit = -1;
+  // The machine's own stalls during the tracker's measured window (latency_stall_probe.hpp).
+  std::size_t machine_stalls = 0;      ///< wake-ups of the probe more than a period late
+  std::uint64_t misses_in_stalls = 0;  ///< misses whose pose period overlaps such a stall
+  double longest_wakeup_ms = 0;        ///< the probe's latest wake-up, stall or not
+  bool probe_realtime = false;         ///< the probe ran SCHED_FIFO above the benchmark
 };
 
 dds::ParticipantOptions participant(const LatencyOptions& o, const std::string& vendor) {
@@ -158,6 +166,18 @@ std::vector<std::string> tracker_argv(const LatencyOptions& o, const std::string
           "pose_period_s:=0.01"};
 }
 
+/// How many of the tracker's misses the machine explains: a pose whose period [sent, sent + T]
+/// overlaps a stall of either CPU could not be answered in time by any control loop.
+void count_machine_stalls(const StallProbe& probe, MixResult& r) {
+  const std::vector<StallProbe::Stall> stalls = probe.stalls();
+  r.machine_stalls = stalls.size();
+  r.longest_wakeup_ms = static_cast<double>(probe.longest_ns()) * 1e-6;
+  r.probe_realtime = probe.realtime();
+  for (const std::int64_t sent : r.tracker.missed_sent_ns) {
+    if (StallProbe::overlaps(stalls, sent, sent + kPeriodNs)) ++r.misses_in_stalls;
+  }
+}
+
 void measure_tracker(const LatencyOptions& o, MixResult& r) {
   ChildProcess tracker(tracker_argv(o, r.mix.tracker), {}, temp_log_path(r.mix.name + ".tracker"));
   {
@@ -168,6 +188,7 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
       return;
     }
     std::cerr << "  " << r.mix.name << ": tracker answers; measuring " << o.duration_s << " s\n";
+    StallProbe probe(kPeriodNs, kStallProbePriority);
     r.tracker = peer.run(o.warmup_s, o.duration_s, [&](double t) {
       const long rss = proc_status_kb(tracker.pid(), "VmRSS:");
       if (r.tracker_rss_first_kb < 0) r.tracker_rss_first_kb = rss;
@@ -178,6 +199,7 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
       }
     });
     r.tracker_hwm_kb = proc_status_kb(tracker.pid(), "VmHWM:");
+    count_machine_stalls(probe, r);
   }
   r.tracker_exit = tracker.stop(seconds(5));
   r.ok = true;
@@ -272,7 +294,10 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"rt\":" << (o.rt ? "true" : "false") << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
     << ",\"tracker_rss_growth_kb\":" << (r.tracker_rss_last_kb - r.tracker_rss_first_kb)
     << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
-    << ",\"tracker_exit\":" << r.tracker_exit;
+    << ",\"tracker_exit\":" << r.tracker_exit << ",\"machine_stalls\":" << r.machine_stalls
+    << ",\"misses_in_machine_stalls\":" << r.misses_in_stalls
+    << ",\"longest_wakeup_ms\":" << json_number(r.longest_wakeup_ms)
+    << ",\"stall_probe_realtime\":" << (r.probe_realtime ? "true" : "false");
   if (!r.error.empty()) s << ",\"error\":\"failed (see stderr)\"";
   s << "}";
   return s.str();
@@ -290,6 +315,11 @@ void print_human(const LatencyOptions& o, const MixResult& r) {
       v.met ? "target met" : "target NOT met");
   std::printf("%-16s ping-pong with the echo polling every 1 ms (as the tracker): median %s us\n",
               "", json_number(quantile(r.pingpong_poll.latency_us, 0.5)).c_str());
+  std::printf(
+      "%-16s machine: %zu stalls over one period (longest wake-up %.1f ms, probe %s); "
+      "%llu of the misses overlap one\n",
+      "", r.machine_stalls, r.longest_wakeup_ms, r.probe_realtime ? "SCHED_FIFO" : "not real-time",
+      static_cast<unsigned long long>(r.misses_in_stalls));
   std::printf("%-16s RSS peak kB: tracker %ld (growth %ld), echo %ld, bench %ld\n", "",
               r.tracker_hwm_kb, r.tracker_rss_last_kb - r.tracker_rss_first_kb, r.echo_hwm_kb,
               r.bench_hwm_kb);

@@ -137,6 +137,7 @@ void PlantPeer::settle(const Pending& p, bool miss) {
   if (miss) {
     ++result_.misses;
     missed_.at(static_cast<std::size_t>(p.index)) = 1;
+    result_.missed_sent_ns.push_back(p.sent_steady_ns);
   } else {
     ++result_.answered;
   }

@@ -43,13 +43,14 @@ struct PeerResult {
   std::uint64_t misses = 0;           ///< ... whose command came late or never
   std::uint64_t unmatched = 0;        ///< commands whose start matched no pose (late tracker cycle)
   std::uint64_t deadline_events = 0;  ///< requested-deadline-missed events on /vtt/cmd
-  std::uint64_t refused_by_plant = 0;    ///< commands the simulated plant could not apply
-  std::uint64_t late_wakeups = 0;        ///< pose periods this peer itself woke up too late for
-  std::vector<double> latency_us;        ///< per answered pose: write -> command callback
-  std::vector<double> tracker_cycle_us;  ///< the tracker's last_cycle_us, per status message
-  std::size_t enclosure_steps = 0;       ///< of the last command (sizes the ping-pong)
-  double distance_m = 0;                 ///< robot's x at the end (simulate)
-  std::uint64_t longest_miss_run = 0;    ///< most consecutive missed poses (a stall vs jitter)
+  std::uint64_t refused_by_plant = 0;        ///< commands the simulated plant could not apply
+  std::uint64_t late_wakeups = 0;            ///< pose periods this peer itself woke up too late for
+  std::vector<double> latency_us;            ///< per answered pose: write -> command callback
+  std::vector<double> tracker_cycle_us;      ///< the tracker's last_cycle_us, per status message
+  std::size_t enclosure_steps = 0;           ///< of the last command (sizes the ping-pong)
+  double distance_m = 0;                     ///< robot's x at the end (simulate)
+  std::uint64_t longest_miss_run = 0;        ///< most consecutive missed poses (a stall vs jitter)
+  std::vector<std::int64_t> missed_sent_ns;  ///< steady-clock send time of each missed pose
 };
 
 class PlantPeer {
