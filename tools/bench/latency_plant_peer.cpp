@@ -6,18 +6,13 @@
 #include <thread>
 
 #include "core/plant/polyline_tube.hpp"
+#include "latency_clock.hpp"
 #include "planner/plan_messages.hpp"
 #include "plant/ros_time.hpp"
 
 namespace vtt::bench {
 
 namespace {
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 dds::QosProfile with_deadline(dds::QosProfile qos, std::int64_t period_ns) {
   qos.deadline = std::chrono::nanoseconds(period_ns);

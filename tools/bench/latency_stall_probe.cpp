@@ -6,15 +6,11 @@
 #include <algorithm>
 #include <chrono>
 
+#include "latency_clock.hpp"
+
 namespace vtt::bench {
 
 namespace {
-
-std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 constexpr std::int64_t kSleepNs = 1'000'000;
 
