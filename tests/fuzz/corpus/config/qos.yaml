@@ -13,10 +13,19 @@ profiles:
   tube: {base: default, durability: transient_local, depth: 1}
 
   # The plant's pose enclosure and the tracker's commands: only the newest sample matters, and
-  # silence is a fault. Nodes set the deadline to their control period (these are defaults);
-  # the lease lets a reader notice a dead peer within half a second.
-  pose: {base: default, depth: 1, deadline: 100 ms, liveliness: automatic, lease: 500 ms}
-  command: {base: default, depth: 1, deadline: 100 ms, liveliness: automatic, lease: 500 ms}
+  # silence is a fault. Best effort: a lost or late sample costs one control period by
+  # construction, never a wait for a repair (a reliable reader delivers in order; with depth 1
+  # both vendors happen to piggyback a heartbeat on every sample, which also limits a loss to
+  # one period, but that is their choice, not a contract), and no acknowledgement per sample.
+  # A lost one is covered already: the deadline (nodes set it to their control period; these
+  # are defaults) reports the silence, the plant applies a command only within its horizon and
+  # in sequence, and the tracker answers the newest pose. The lease lets a reader notice a dead
+  # peer within half a second. A reader asking for reliable would not match (ros2-interop.md);
+  # ros2 topic echo and rosbag2 adapt their request to the offer.
+  pose: {base: default, reliability: best_effort, depth: 1, deadline: 100 ms,
+         liveliness: automatic, lease: 500 ms}
+  command: {base: default, reliability: best_effort, depth: 1, deadline: 100 ms,
+            liveliness: automatic, lease: 500 ms}
 
   # What rviz shows: reliable (ros2-interop.md); transient local so a late rviz sees the scene.
   markers: {base: default, durability: transient_local, depth: 1}
