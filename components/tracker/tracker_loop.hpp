@@ -62,8 +62,8 @@ class TrackerLoop {
   void on_pose_deadline_missed();
 
   /// True if the newest pose's command can still start one control period after the pose's
-  /// stamp (now_ns + min_lead <= stamp + period). A pose that came late (a burst repaired by
-  /// the reliable protocol) is left to a later tick, which acts on the newest pose only.
+  /// stamp (now_ns + min_lead <= stamp + period). A pose that came late (a burst after a stall
+  /// of the machine or the plant) is left to a later tick, which acts on the newest pose only.
   bool pose_in_time(std::int64_t now_ns) const;
   /// Runs one cycle if a new pose is there (see the file comment).
   TickOutput tick(std::int64_t now_ns);

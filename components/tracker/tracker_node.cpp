@@ -91,8 +91,8 @@ void TrackerNode::on_pose(const msg::StateEnclosure& pose) {
     // One lock for both: run() cannot tick between them, so this pose's cycle runs here and
     // only here (tick() computes nothing twice for one pose). The command is the one the core
     // tracker's validated check passed, exactly as when run() made it. A late pose (one of a
-    // burst the reliable protocol repaired) is left to run(), which acts on the newest only:
-    // a cycle per stale pose here would delay the newest pose's command.
+    // burst after a stall of the machine or the plant) is left to run(), which acts on the newest
+    // only: a cycle per stale pose here would delay the newest pose's command.
     const std::int64_t now = plant_node::wall_clock_ns();
     loop_.on_pose(pose, now);
     if (!loop_.pose_in_time(now)) return;
