@@ -44,6 +44,8 @@ constexpr int kRtPriority = 10;                 // --rt: SCHED_FIFO, above every
 constexpr std::int64_t kPeriodNs = 10'000'000;  // kPeriodS: a stall longer is a missed period
 // The stall probe above everything the benchmark runs, --rt or not: it measures the machine.
 constexpr int kStallProbePriority = kRtPriority + 20;
+// The paired ping-pong's topics (latency_plant_peer.hpp): apart from the tracker's /vtt/...
+const std::string kPairedPrefix = "/vtt_bench";
 
 std::optional<double> quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nullopt;
@@ -178,13 +180,30 @@ void count_machine_stalls(const StallProbe& probe, MixResult& r) {
   }
 }
 
+/// The echo process for a ping-pong on <prefix>/pose and <prefix>/cmd; poll_ms as in run_echo.
+ChildProcess start_echo(const LatencyOptions& o, const MixResult& r, int poll_ms, std::size_t steps,
+                        const std::string& prefix) {
+  return {{self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain", std::to_string(o.domain),
+           "--steps", std::to_string(std::max<std::size_t>(steps, 1)), "--poll-ms",
+           std::to_string(poll_ms), "--topic-prefix", prefix, "--source-dir", o.source_dir},
+          {},
+          temp_log_path(r.mix.name + ".echo" + std::to_string(poll_ms) +
+                        (prefix == "/vtt" ? "" : ".paired"))};
+}
+
 void measure_tracker(const LatencyOptions& o, MixResult& r) {
   ChildProcess tracker(tracker_argv(o, r.mix.tracker), {}, temp_log_path(r.mix.name + ".tracker"));
+  // The paired echo answers with the tracker's command size under config/tracker.yaml; the
+  // size the tracker really sent is checked after the run (paired_bytes vs command_bytes).
+  ChildProcess echo = start_echo(o, r, 0, kExpectedSteps, kPairedPrefix);
   {
-    PlantPeer peer(peer_settings(o, r.mix.plant, true));
+    PeerSettings settings = peer_settings(o, r.mix.plant, true);
+    settings.paired_echo_prefix = kPairedPrefix;
+    PlantPeer peer(settings);
     if (!peer.wait_for_answer(60)) {
-      r.error = "no command from the tracker within 60 s; its log " + tracker.log_path() + ":\n" +
-                tracker.log_tail(15);
+      r.error = "no command from the tracker or no answer from the paired echo within 60 s; logs " +
+                tracker.log_path() + ":\n" + tracker.log_tail(15) + "\n" + echo.log_path() + ":\n" +
+                echo.log_tail(5);
       return;
     }
     std::cerr << "  " << r.mix.name << ": tracker answers; measuring " << o.duration_s << " s\n";
@@ -199,20 +218,12 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
       }
     });
     r.tracker_hwm_kb = proc_status_kb(tracker.pid(), "VmHWM:");
+    r.echo_hwm_kb = proc_status_kb(echo.pid(), "VmHWM:");
     count_machine_stalls(probe, r);
   }
   r.tracker_exit = tracker.stop(seconds(5));
+  echo.stop(seconds(5));
   r.ok = true;
-}
-
-/// The echo process for the ping-pong; poll_ms as in run_echo.
-ChildProcess start_echo(const LatencyOptions& o, const MixResult& r, int poll_ms) {
-  const std::size_t steps = std::max<std::size_t>(r.tracker.enclosure_steps, 1);
-  return {{self_exe(), "--echo", "--vendor", r.mix.tracker, "--domain", std::to_string(o.domain),
-           "--steps", std::to_string(steps), "--poll-ms", std::to_string(poll_ms), "--source-dir",
-           o.source_dir},
-          {},
-          temp_log_path(r.mix.name + ".echo" + std::to_string(poll_ms))};
 }
 
 /// The plain ping-pong (echo answering from the callback), then the same with the echo polling
@@ -221,7 +232,7 @@ ChildProcess start_echo(const LatencyOptions& o, const MixResult& r, int poll_ms
 void measure_pingpong(const LatencyOptions& o, MixResult& r) {
   PlantPeer peer(peer_settings(o, r.mix.plant, false));
   for (const int poll_ms : {0, 1}) {
-    ChildProcess echo = start_echo(o, r, poll_ms);
+    ChildProcess echo = start_echo(o, r, poll_ms, r.tracker.enclosure_steps, "/vtt");
     if (!peer.wait_for_answer(60)) {
       r.error = "no answer from the echo within 60 s; its log " + echo.log_path() + ":\n" +
                 echo.log_tail(15);
@@ -245,8 +256,11 @@ MixResult run_mix(const LatencyOptions& o, const VendorMix& mix) {
   return r;
 }
 
+/// The target is judged against the paired ping-pong (same seconds as the tracker); the
+/// sequential one, measured after the tracker's window, is reported beside it.
 struct Verdict {
   std::optional<double> median, p99, pp_median, pp_p99, cycle_median, cycle_p99, added;
+  std::optional<double> seq_median, seq_p99, seq_added;
   bool met = false;
   std::uint64_t misses = 0;
 };
@@ -255,12 +269,15 @@ Verdict verdict(const MixResult& r) {
   Verdict v;
   v.median = quantile(r.tracker.latency_us, 0.5);
   v.p99 = quantile(r.tracker.latency_us, 0.99);
-  v.pp_median = quantile(r.pingpong.latency_us, 0.5);
-  v.pp_p99 = quantile(r.pingpong.latency_us, 0.99);
+  v.pp_median = quantile(r.tracker.paired_latency_us, 0.5);
+  v.pp_p99 = quantile(r.tracker.paired_latency_us, 0.99);
+  v.seq_median = quantile(r.pingpong.latency_us, 0.5);
+  v.seq_p99 = quantile(r.pingpong.latency_us, 0.99);
   v.cycle_median = quantile(r.tracker.tracker_cycle_us, 0.5);
   v.cycle_p99 = quantile(r.tracker.tracker_cycle_us, 0.99);
   v.misses = r.tracker.misses;
   if (v.median && v.pp_median) v.added = *v.median - *v.pp_median;
+  if (v.median && v.seq_median) v.seq_added = *v.median - *v.seq_median;
   v.met = r.ok && v.added && v.cycle_median && *v.added <= *v.cycle_median + kTargetSlackUs &&
           v.misses == 0;
   return v;
@@ -275,11 +292,17 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"pingpong_median_us\":" << json_number(v.pp_median)
     << ",\"ddsperf_median_us\":" << json_number(o.ddsperf_us) << ",\"deadline_misses\":" << v.misses
     << ",\"pingpong_p99_us\":" << json_number(v.pp_p99)
-    << ",\"pingpong_samples\":" << r.pingpong.latency_us.size()
+    << ",\"pingpong_samples\":" << t.paired_latency_us.size()
+    << ",\"pingpong_deadline_misses\":" << t.paired_misses
+    << ",\"pingpong_bytes\":" << command_bytes(kExpectedSteps)
+    << ",\"pingpong_sequential_median_us\":" << json_number(v.seq_median)
+    << ",\"pingpong_sequential_p99_us\":" << json_number(v.seq_p99)
+    << ",\"pingpong_sequential_samples\":" << r.pingpong.latency_us.size()
+    << ",\"pingpong_sequential_deadline_misses\":" << r.pingpong.misses
+    << ",\"added_sequential_us\":" << json_number(v.seq_added)
     << ",\"pingpong_poll1ms_median_us\":" << json_number(quantile(r.pingpong_poll.latency_us, 0.5))
     << ",\"pingpong_poll1ms_p99_us\":" << json_number(quantile(r.pingpong_poll.latency_us, 0.99))
     << ",\"longest_miss_run\":" << t.longest_miss_run
-    << ",\"pingpong_deadline_misses\":" << r.pingpong.misses
     << ",\"tracker_cycle_median_us\":" << json_number(v.cycle_median)
     << ",\"tracker_cycle_p99_us\":" << json_number(v.cycle_p99)
     << ",\"tracker_cycle_samples\":" << t.tracker_cycle_us.size()
@@ -306,15 +329,18 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
 void print_human(const LatencyOptions& o, const MixResult& r) {
   const Verdict v = verdict(r);
   std::printf(
-      "%-16s samples %5zu  median %7s us  p99 %7s us | ping-pong median %6s p99 %6s us | "
+      "%-16s samples %5zu  median %7s us  p99 %7s us | paired ping-pong median %6s p99 %6s us | "
       "ddsperf %6s us | tracker cycle median %6s us | added %6s us | misses %llu | %s\n",
       r.mix.name.c_str(), r.tracker.latency_us.size(), json_number(v.median).c_str(),
       json_number(v.p99).c_str(), json_number(v.pp_median).c_str(), json_number(v.pp_p99).c_str(),
       json_number(o.ddsperf_us).c_str(), json_number(v.cycle_median).c_str(),
       json_number(v.added).c_str(), static_cast<unsigned long long>(v.misses),
       v.met ? "target met" : "target NOT met");
-  std::printf("%-16s ping-pong with the echo polling every 1 ms (as the tracker): median %s us\n",
-              "", json_number(quantile(r.pingpong_poll.latency_us, 0.5)).c_str());
+  std::printf(
+      "%-16s ping-pong after the tracker's window: median %s us (added %s us); with the echo "
+      "polling every 1 ms (as the tracker's loop once did): median %s us\n",
+      "", json_number(v.seq_median).c_str(), json_number(v.seq_added).c_str(),
+      json_number(quantile(r.pingpong_poll.latency_us, 0.5)).c_str());
   std::printf(
       "%-16s machine: %zu stalls over one period (longest wake-up %.1f ms, probe %s); "
       "%llu of the misses overlap one\n",
@@ -414,7 +440,8 @@ int run_bench(const LatencyOptions& o) {
 int run_echo_mode(const LatencyOptions& o) {
   dds::ParticipantOptions p = participant(o, o.vendor);
   p.node_name = "echo";
-  return run_echo(p, o.source_dir + "/config/qos/vtt.yaml", kPeriodS, o.steps, o.poll_ms, g_stop);
+  return run_echo(p, o.source_dir + "/config/qos/vtt.yaml", kPeriodS, o.steps, o.poll_ms,
+                  o.topic_prefix, g_stop);
 }
 
 int run_busy() {

@@ -13,13 +13,15 @@
 namespace vtt::bench {
 
 int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_file,
-             double period_s, std::size_t steps, int poll_ms, const std::atomic<bool>& stop) {
+             double period_s, std::size_t steps, int poll_ms, const std::string& topic_prefix,
+             const std::atomic<bool>& stop) {
   const dds::QosProfiles qos = dds::load_qos_profiles(qos_file);
   const std::int64_t period_ns = plant_node::seconds_to_ns(period_s);
   dds::QosProfile command_qos = qos.at("command");
   command_qos.deadline = std::chrono::nanoseconds(period_ns);
   dds::Participant p(participant);
-  dds::Writer<msg::Command> command = p.create_writer<msg::Command>("/vtt/cmd", command_qos);
+  dds::Writer<msg::Command> command =
+      p.create_writer<msg::Command>(topic_prefix + "/cmd", command_qos);
   msg::Command reply;
   reply.header.frame_id = "map";
   // A command that passes validate(): the enclosure's time chain covers [0, horizon].
@@ -40,7 +42,8 @@ int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_
   std::mutex mutex;
   std::optional<msg::StateEnclosure> newest;  // poll mode: the callback only stores the pose
   auto pose = p.create_reader<msg::StateEnclosure>(
-      "/vtt/pose", qos.at("pose"), [&](const msg::StateEnclosure& m, const dds::SampleInfo&) {
+      topic_prefix + "/pose", qos.at("pose"),
+      [&](const msg::StateEnclosure& m, const dds::SampleInfo&) {
         if (poll_ms <= 0) {
           answer(m);  // only this reader's callbacks touch `reply`; they never overlap
           return;
@@ -48,7 +51,7 @@ int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_
         const std::lock_guard lock(mutex);
         newest = m;
       });
-  std::printf("echo ready: %zu enclosure steps, %s\n", n,
+  std::printf("echo ready on %s/pose: %zu enclosure steps, %s\n", topic_prefix.c_str(), n,
               poll_ms > 0 ? "answering from a loop that polls every poll_ms"
                           : "answering from the reader callback");
   std::fflush(stdout);

@@ -17,14 +17,17 @@ Dubins car that follows the tracker's commands (scenario disturbance and sensor 
 each pose from write() to the arrival of the tracker's command for it (matched by its start =
 pose stamp + 10 ms). Side by side in the same run: a plain ping-pong of the same messages over
 vtt::dds with a second process (`vtt_bench_latency --echo`, which answers each pose from the
-reader callback with a Command of the tracker's size), and Cyclone's `ddsperf` ping/pong at
-100 Hz with the command's size. Loopback only (config/dds/loopback.*.xml).
+reader callback with a Command of the tracker's size), paired with the tracker: half a period
+after each pose to the tracker the same pose goes to the echo on /vtt_bench/pose, so both are
+timed in the same seconds; the same ping-pong alone after the tracker's window (reported as
+"sequential"); and Cyclone's `ddsperf` ping/pong at 100 Hz with the command's size. Loopback
+only (config/dds/loopback.*.xml).
 
 A deadline miss is a pose whose command did not arrive before its start time (10 ms after the
 pose), or never. Tracker compute: the tracker's own last_cycle_us from /diagnostics (sampled at
 its status period, 0.2 s). Memory: peak RSS (VmHWM) of every process, RSS growth of the tracker
-between the first and last second of the measured window. Target: median latency <= ping-pong
-median + tracker compute median + 50 us, and no deadline miss.
+between the first and last second of the measured window. Target: median latency <= paired
+ping-pong median + tracker compute median + 50 us, and no deadline miss.
 
 Usage: vtt_bench_latency [options]
 
@@ -128,6 +131,8 @@ bool parse_internal_option(const std::string& a, const std::function<std::string
     o.vendor = value();
   } else if (a == "--poll-ms") {
     o.poll_ms = static_cast<int>(positive(a, value(), true));
+  } else if (a == "--topic-prefix") {
+    o.topic_prefix = value();
   } else if (a == "--steps") {
     o.steps = static_cast<std::size_t>(positive(a, value(), false));
   } else {

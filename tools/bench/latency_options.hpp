@@ -37,6 +37,7 @@ struct LatencyOptions {
   std::string vendor;
   std::size_t steps = 1;
   int poll_ms = 0;
+  std::string topic_prefix = "/vtt";  ///< the paired ping-pong's echo: another prefix
 };
 
 extern const char* const kLatencyUsage;

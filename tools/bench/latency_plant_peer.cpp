@@ -57,9 +57,18 @@ PlantPeer::PlantPeer(const PeerSettings& settings)
   status_.emplace(participant_.create_reader<msg::DiagnosticArray>(
       "/diagnostics", qos_.at("status"),
       [this](const msg::DiagnosticArray& a, const dds::SampleInfo&) { on_status(a); }));
+  if (!settings_.paired_echo_prefix.empty()) {
+    const std::string& prefix = settings_.paired_echo_prefix;
+    paired_pose_.emplace(participant_.create_writer<msg::StateEnclosure>(
+        prefix + "/pose", with_deadline(qos_.at("pose"), period_ns_)));
+    paired_command_.emplace(participant_.create_reader<msg::Command>(
+        prefix + "/cmd", with_deadline(qos_.at("command"), period_ns_),
+        [this](const msg::Command& c, const dds::SampleInfo&) { on_paired_command(c); }));
+  }
 }
 
 PlantPeer::~PlantPeer() {
+  paired_command_.reset();
   status_.reset();
   command_.reset();
 }
@@ -101,6 +110,41 @@ void PlantPeer::send_pose(bool counted) {
     pending_[now] = {steady_ns(), index};
   }
   pose_.write(m);
+}
+
+void PlantPeer::send_paired_pose(bool counted) {
+  msg::StateEnclosure m;
+  {
+    const std::lock_guard lock(mutex_);
+    const std::int64_t now = plant_node::wall_clock_ns();
+    m.header = {plant_node::time_from_ns(now), "map"};
+    m.seq = ++seq_;
+    m.box = {{-0.01, 0.01}, {-0.01, 0.01}, {-0.01, 0.01}};  // the echo does not read it
+    for (auto it = paired_pending_.begin();
+         it != paired_pending_.end() && it->first < now - 1'000'000'000;) {
+      if (it->second.counted) ++result_.paired_misses;
+      it = paired_pending_.erase(it);
+    }
+    if (counted) ++result_.paired_poses;
+    paired_pending_[now] = {steady_ns(), counted};
+  }
+  paired_pose_->write(m);
+}
+
+void PlantPeer::on_paired_command(const msg::Command& c) {
+  const std::int64_t received = steady_ns();
+  const std::int64_t received_wall = plant_node::wall_clock_ns();
+  const std::int64_t start = plant_node::to_ns(c.start);
+  const std::lock_guard lock(mutex_);
+  const auto it = paired_pending_.find(start - period_ns_);
+  if (it == paired_pending_.end()) return;
+  ++paired_answers_;
+  if (it->second.counted) {
+    result_.paired_latency_us.push_back(static_cast<double>(received - it->second.sent_steady_ns) *
+                                        1e-3);
+    if (received_wall >= start) ++result_.paired_misses;
+  }
+  paired_pending_.erase(it);
 }
 
 void PlantPeer::on_command(const msg::Command& c) {
@@ -148,21 +192,31 @@ void PlantPeer::on_status(const msg::DiagnosticArray& a) {
   }
 }
 
+bool PlantPeer::answered_since(std::uint64_t answers, std::uint64_t paired_answers) {
+  const std::lock_guard lock(mutex_);
+  return answers_ > answers && (!paired_pose_ || paired_answers_ > paired_answers);
+}
+
 bool PlantPeer::wait_for_answer(double timeout_s) {
   std::uint64_t before = 0;
+  std::uint64_t paired_before = 0;
   {
     const std::lock_guard lock(mutex_);
     before = answers_;
+    paired_before = paired_answers_;
   }
   const auto period = std::chrono::nanoseconds(period_ns_);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   auto next = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() < end) {
     send_pose(false);
+    if (paired_pose_) {
+      std::this_thread::sleep_until(next + period / 2);
+      send_paired_pose(false);
+    }
     next += period;
     std::this_thread::sleep_until(next);
-    const std::lock_guard lock(mutex_);
-    if (answers_ > before) return true;
+    if (answered_since(before, paired_before)) return true;
   }
   return false;
 }
@@ -187,6 +241,12 @@ PeerResult PlantPeer::run(double warmup_s, double duration_s,
       counting_ = true;
     }
     send_pose(counted);
+    if (paired_pose_) {
+      // Half a period later: the tracker's answer (~0.4 ms) is long in, the echo's does not
+      // delay the next pose.
+      std::this_thread::sleep_until(next + period / 2);
+      send_paired_pose(counted);
+    }
     if (now >= next_report && each_second) {
       each_second(std::chrono::duration<double>(now - measure_from).count());
       next_report += std::chrono::seconds(1);
@@ -205,6 +265,8 @@ PeerResult PlantPeer::run(double warmup_s, double duration_s,
   counting_ = false;
   for (const auto& [stamp, p] : pending_) settle(p, true);
   pending_.clear();
+  for (const auto& [stamp, p] : paired_pending_) result_.paired_misses += p.counted ? 1 : 0;
+  paired_pending_.clear();
   std::uint64_t run = 0;
   for (const char m : missed_) {
     run = m != 0 ? run + 1 : 0;

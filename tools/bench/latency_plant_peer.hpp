@@ -10,6 +10,11 @@
 // (components/tracker/tracker_loop.hpp), so an answer in time has start == t_p + T exactly; the
 // echo does the same. A pose counts as a deadline miss when no command with that start arrives
 // before the start itself (system clock): the plant could not have applied it as validated.
+//
+// Paired ping-pong (`paired_echo_prefix`): half a period after every pose to the tracker, the
+// same pose goes to an echo on <prefix>/pose, whose answer comes back on <prefix>/cmd. Both
+// round trips are then measured in the same seconds, under the same load and the same stalls of
+// the machine, which a ping-pong measured before or after the tracker is not.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -35,6 +40,7 @@ struct PeerSettings {
   Scenario scenario;          ///< disturbance and sensor bounds (simulate)
   double tube_length_m = 20;  ///< straight tube along +x from the origin (simulate)
   std::uint64_t seed = 1;
+  std::string paired_echo_prefix;  ///< non-empty: the paired ping-pong, e.g. "/vtt_bench"
 };
 
 struct PeerResult {
@@ -51,6 +57,10 @@ struct PeerResult {
   double distance_m = 0;                     ///< robot's x at the end (simulate)
   std::uint64_t longest_miss_run = 0;        ///< most consecutive missed poses (a stall vs jitter)
   std::vector<std::int64_t> missed_sent_ns;  ///< steady-clock send time of each missed pose
+  // The paired ping-pong (PeerSettings::paired_echo_prefix), over the same measured window.
+  std::uint64_t paired_poses = 0;
+  std::uint64_t paired_misses = 0;        ///< echo answers that came after their start, or never
+  std::vector<double> paired_latency_us;  ///< per answered paired pose: write -> answer
 };
 
 class PlantPeer {
@@ -62,7 +72,8 @@ class PlantPeer {
   PlantPeer(const PlantPeer&) = delete;
   PlantPeer& operator=(const PlantPeer&) = delete;
 
-  /// Sends poses until a (new) command comes back or `timeout_s` passes; true if one came.
+  /// Sends poses until a (new) command comes back (and, paired, a new echo answer) or
+  /// `timeout_s` passes; true if they came.
   bool wait_for_answer(double timeout_s);
   /// Sends poses for warmup_s (not counted), then measures for duration_s; `each_second` is
   /// called about once a second of the measured window with the elapsed seconds. Each run
@@ -72,7 +83,10 @@ class PlantPeer {
 
  private:
   void send_pose(bool counted);
+  void send_paired_pose(bool counted);
   void on_command(const msg::Command& c);
+  void on_paired_command(const msg::Command& c);
+  bool answered_since(std::uint64_t answers, std::uint64_t paired_answers);
   void on_status(const msg::DiagnosticArray& a);
   void publish_tube();
 
@@ -93,13 +107,21 @@ class PlantPeer {
   std::vector<char> missed_;   // per counted pose, in send order
   std::uint64_t answers_ = 0;  // all answered poses, counted or not
   bool counting_ = false;
+  struct PairedPending {
+    std::int64_t sent_steady_ns;
+    bool counted;
+  };
+  std::map<std::int64_t, PairedPending> paired_pending_;  // by pose stamp, as pending_
+  std::uint64_t paired_answers_ = 0;
   dds::QosProfiles qos_;
   dds::Participant participant_;
   dds::Writer<msg::StateEnclosure> pose_;
   std::optional<dds::Writer<msg::Tube>> tube_;
+  std::optional<dds::Writer<msg::StateEnclosure>> paired_pose_;
   // Last: destroyed first, so no callback runs while the rest is torn down.
   std::optional<dds::Reader<msg::Command>> command_;
   std::optional<dds::Reader<msg::DiagnosticArray>> status_;
+  std::optional<dds::Reader<msg::Command>> paired_command_;
 };
 
 }  // namespace vtt::bench
