@@ -79,6 +79,9 @@ struct MixResult {
   bool ok = false;
   std::string error;
   long tracker_hwm_kb = -1, tracker_rss_first_kb = -1, tracker_rss_last_kb = -1;
+  // At the middle of the window: growth over the second half tells a leak (still growing) from
+  // a one-time fill such as Cyclone's receive buffer in the first minute (BENCHMARKS.md).
+  long tracker_rss_half_kb = -1;
   long echo_hwm_kb = -1, bench_hwm_kb = -1;
   int tracker_exit = -1;
   // The machine's own stalls during the tracker's measured window (latency_stall_probe.hpp).
@@ -211,6 +214,7 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
     r.tracker = peer.run(o.warmup_s, o.duration_s, [&](double t) {
       const long rss = proc_status_kb(tracker.pid(), "VmRSS:");
       if (r.tracker_rss_first_kb < 0) r.tracker_rss_first_kb = rss;
+      if (r.tracker_rss_half_kb < 0 && t >= o.duration_s / 2) r.tracker_rss_half_kb = rss;
       r.tracker_rss_last_kb = rss;
       const auto whole = static_cast<long>(t);
       if (whole % (o.duration_s > 60 ? 30 : 5) == 0) {
@@ -316,6 +320,8 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"duration_s\":" << o.duration_s << ",\"load\":" << (o.load ? "true" : "false")
     << ",\"rt\":" << (o.rt ? "true" : "false") << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
     << ",\"tracker_rss_growth_kb\":" << (r.tracker_rss_last_kb - r.tracker_rss_first_kb)
+    << ",\"tracker_rss_growth_second_half_kb\":"
+    << (r.tracker_rss_half_kb < 0 ? 0 : r.tracker_rss_last_kb - r.tracker_rss_half_kb)
     << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
     << ",\"tracker_exit\":" << r.tracker_exit << ",\"machine_stalls\":" << r.machine_stalls
     << ",\"misses_in_machine_stalls\":" << r.misses_in_stalls
@@ -346,9 +352,12 @@ void print_human(const LatencyOptions& o, const MixResult& r) {
       "%llu of the misses overlap one\n",
       "", r.machine_stalls, r.longest_wakeup_ms, r.probe_realtime ? "SCHED_FIFO" : "not real-time",
       static_cast<unsigned long long>(r.misses_in_stalls));
-  std::printf("%-16s RSS peak kB: tracker %ld (growth %ld), echo %ld, bench %ld\n", "",
-              r.tracker_hwm_kb, r.tracker_rss_last_kb - r.tracker_rss_first_kb, r.echo_hwm_kb,
-              r.bench_hwm_kb);
+  std::printf(
+      "%-16s RSS peak kB: tracker %ld (growth %ld, over the second half %ld), echo %ld, bench "
+      "%ld\n",
+      "", r.tracker_hwm_kb, r.tracker_rss_last_kb - r.tracker_rss_first_kb,
+      r.tracker_rss_half_kb < 0 ? 0 : r.tracker_rss_last_kb - r.tracker_rss_half_kb, r.echo_hwm_kb,
+      r.bench_hwm_kb);
 }
 
 /// One mix in this process (the orchestrator's child): the plant peer's participants are the

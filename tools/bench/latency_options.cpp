@@ -26,7 +26,7 @@ only (config/dds/loopback.*.xml).
 A deadline miss is a pose whose command did not arrive before its start time (10 ms after the
 pose), or never. Tracker compute: the tracker's own last_cycle_us from /diagnostics (sampled at
 its status period, 0.2 s). Memory: peak RSS (VmHWM) of every process, RSS growth of the tracker
-between the first and last second of the measured window. Target: median latency <= paired
+between the first and last second of the measured window, and over its second half. Target: median latency <= paired
 ping-pong median + tracker compute median + 50 us, and no deadline miss.
 
 Usage: vtt_bench_latency [options]

@@ -6,7 +6,7 @@
 // allows a few kB of Cyclone's own bookkeeping. The vtt_tracker's RSS growth on Cyclone in
 // vtt_bench_latency is not a heap leak (its heap is flat, the growth is Cyclone's receive buffer
 // paged in as builtin liveliness messages are kept in it, see cyclonedds_domain.hpp); this test
-// pins the part that is ours.
+// pins the part that is ours, with the QoS profiles of config/qos/vtt.yaml the nodes use.
 #include <gtest/gtest.h>
 #include <malloc.h>
 
@@ -19,6 +19,7 @@
 
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profile.hpp"
+#include "dds/transport/qos_profiles.hpp"
 #include "tools/dds_probe/probe_samples.hpp"
 
 namespace vtt::dds {
@@ -39,27 +40,23 @@ ParticipantOptions isolated_options() {
   return o;
 }
 
-// The pose and command QoS of config/qos/vtt.yaml: reliable, KEEP_LAST 1, deadline, lease.
-QosProfile control_qos() {
-  QosProfile q;
-  q.history_depth = 1;
-  q.deadline = std::chrono::milliseconds(100);
-  q.liveliness_lease = std::chrono::milliseconds(500);
-  return q;
+// A profile of the nodes' QoS file (pose and command best effort KEEP_LAST 1, status reliable).
+QosProfile node_qos(const std::string& profile) {
+  return load_qos_profiles(VTT_SOURCE_DIR "/config/qos/vtt.yaml").at(profile);
 }
 
 // Writes samples one at a time and waits for each to be delivered.
 template <class T>
 class RoundTrip {
  public:
-  RoundTrip(Participant& p, const std::string& topic)
-      : reader_(p.create_reader<T>(topic, control_qos(),
+  RoundTrip(Participant& p, const std::string& topic, const QosProfile& qos)
+      : reader_(p.create_reader<T>(topic, qos,
                                    [this](const T&, const SampleInfo&) {
                                      const std::lock_guard<std::mutex> lock(mutex_);
                                      ++received_;
                                      changed_.notify_all();
                                    })),
-        writer_(p.create_writer<T>(topic, control_qos())) {}
+        writer_(p.create_writer<T>(topic, qos)) {}
 
   /// Sends `n` samples; false if one was not delivered within 10 s.
   bool run(int n) {
@@ -86,9 +83,9 @@ class RoundTrip {
 };
 
 template <class T>
-void expect_flat_heap(const std::string& topic) {
+void expect_flat_heap(const std::string& topic, const std::string& profile) {
   Participant p(isolated_options());
-  RoundTrip<T> trip(p, topic);
+  RoundTrip<T> trip(p, topic, node_qos(profile));
   ASSERT_TRUE(trip.run(kWarmupSamples)) << "warm-up sample not delivered";
   const std::int64_t before = live_heap_bytes();
   ASSERT_TRUE(trip.run(kSamples)) << "sample not delivered";
@@ -100,16 +97,16 @@ void expect_flat_heap(const std::string& topic) {
 }
 
 TEST(CycloneDdsHeap, CommandsLeaveNoAllocationBehind) {
-  expect_flat_heap<msg::Command>("/vtt/heap_test/cmd");
+  expect_flat_heap<msg::Command>("/vtt/heap_test/cmd", "command");
 }
 
 TEST(CycloneDdsHeap, PoseEnclosuresLeaveNoAllocationBehind) {
-  expect_flat_heap<msg::StateEnclosure>("/vtt/heap_test/pose");
+  expect_flat_heap<msg::StateEnclosure>("/vtt/heap_test/pose", "pose");
 }
 
 // Nested sequences of strings (status, key/value pairs): the most allocations per sample.
 TEST(CycloneDdsHeap, DiagnosticsLeaveNoAllocationBehind) {
-  expect_flat_heap<msg::DiagnosticArray>("/vtt/heap_test/diagnostics");
+  expect_flat_heap<msg::DiagnosticArray>("/vtt/heap_test/diagnostics", "status");
 }
 
 }  // namespace
