@@ -12,10 +12,12 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "latency_ddsperf.hpp"
@@ -46,6 +48,8 @@ constexpr std::int64_t kPeriodNs = 10'000'000;  // kPeriodS: a stall longer is a
 constexpr int kStallProbePriority = kRtPriority + 20;
 // The paired ping-pong's topics (latency_plant_peer.hpp): apart from the tracker's /vtt/...
 const std::string kPairedPrefix = "/vtt_bench";
+constexpr int kControlCpu = 0;  // --pin: every benchmark process; the load on kLoadCpu
+constexpr int kLoadCpu = 1;
 
 std::optional<double> quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nullopt;
@@ -87,8 +91,11 @@ struct MixResult {
   // The machine's own stalls during the tracker's measured window (latency_stall_probe.hpp).
   std::size_t machine_stalls = 0;      ///< wake-ups of the probe more than a period late
   std::uint64_t misses_in_stalls = 0;  ///< misses whose pose period overlaps such a stall
-  double longest_wakeup_ms = 0;        ///< the probe's latest wake-up, stall or not
-  bool probe_realtime = false;         ///< the probe ran SCHED_FIFO above the benchmark
+  // --pin: the same for the stalls of kControlCpu alone, the CPU every benchmark process is on.
+  std::size_t control_cpu_stalls = 0;
+  std::uint64_t misses_in_control_cpu_stalls = 0;
+  double longest_wakeup_ms = 0;  ///< the probe's latest wake-up, stall or not
+  bool probe_realtime = false;   ///< the probe ran SCHED_FIFO above the benchmark
 };
 
 dds::ParticipantOptions participant(const LatencyOptions& o, const std::string& vendor) {
@@ -178,8 +185,13 @@ void count_machine_stalls(const StallProbe& probe, MixResult& r) {
   r.machine_stalls = stalls.size();
   r.longest_wakeup_ms = static_cast<double>(probe.longest_ns()) * 1e-6;
   r.probe_realtime = probe.realtime();
+  std::vector<StallProbe::Stall> control;
+  std::copy_if(stalls.begin(), stalls.end(), std::back_inserter(control),
+               [](const StallProbe::Stall& s) { return s.cpu == kControlCpu; });
+  r.control_cpu_stalls = control.size();
   for (const std::int64_t sent : r.tracker.missed_sent_ns) {
     if (StallProbe::overlaps(stalls, sent, sent + kPeriodNs)) ++r.misses_in_stalls;
+    if (StallProbe::overlaps(control, sent, sent + kPeriodNs)) ++r.misses_in_control_cpu_stalls;
   }
 }
 
@@ -325,6 +337,9 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
     << ",\"tracker_exit\":" << r.tracker_exit << ",\"machine_stalls\":" << r.machine_stalls
     << ",\"misses_in_machine_stalls\":" << r.misses_in_stalls
+    << ",\"pinned\":" << (o.pin ? "true" : "false")
+    << ",\"control_cpu_stalls\":" << r.control_cpu_stalls
+    << ",\"misses_in_control_cpu_stalls\":" << r.misses_in_control_cpu_stalls
     << ",\"longest_wakeup_ms\":" << json_number(r.longest_wakeup_ms)
     << ",\"stall_probe_realtime\":" << (r.probe_realtime ? "true" : "false");
   if (!r.error.empty()) s << ",\"error\":\"failed (see stderr)\"";
@@ -349,9 +364,11 @@ void print_human(const LatencyOptions& o, const MixResult& r) {
       json_number(quantile(r.pingpong_poll.latency_us, 0.5)).c_str());
   std::printf(
       "%-16s machine: %zu stalls over one period (longest wake-up %.1f ms, probe %s); "
-      "%llu of the misses overlap one\n",
+      "%llu of the misses overlap one; %zu on CPU %d (%llu misses)%s\n",
       "", r.machine_stalls, r.longest_wakeup_ms, r.probe_realtime ? "SCHED_FIFO" : "not real-time",
-      static_cast<unsigned long long>(r.misses_in_stalls));
+      static_cast<unsigned long long>(r.misses_in_stalls), r.control_cpu_stalls, kControlCpu,
+      static_cast<unsigned long long>(r.misses_in_control_cpu_stalls),
+      o.pin ? ", every benchmark process on it" : "");
   std::printf(
       "%-16s RSS peak kB: tracker %ld (growth %ld, over the second half %ld), echo %ld, bench "
       "%ld\n",
@@ -398,7 +415,20 @@ std::vector<std::string> single_mix_argv(const LatencyOptions& o, const VendorMi
   if (o.json) a.emplace_back("--json");
   if (o.load) a.emplace_back("--load");  // in the child: only reported, the load runs here
   if (o.rt) a.emplace_back("--rt");      // in the child: only reported, inherited from here
+  if (o.pin) a.emplace_back("--pin");    // in the child: only reported, inherited from here
   return a;
+}
+
+/// Pins process `pid` (0: this one, and every child it starts after) to `cpu`.
+void pin_to_cpu(pid_t pid, int cpu) {
+  if (std::thread::hardware_concurrency() < 2) throw std::runtime_error("--pin needs two CPUs");
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (::sched_setaffinity(pid, sizeof set, &set) != 0) {
+    throw std::runtime_error("--pin: sched_setaffinity(CPU " + std::to_string(cpu) +
+                             "): " + std::strerror(errno));
+  }
 }
 
 /// Starts the load, runs ddsperf, then every mix in a process of its own (a third Fast DDS
@@ -410,6 +440,13 @@ int run_bench(const LatencyOptions& o) {
     load.emplace(std::vector<std::string>{self_exe(), "--busy"}, std::vector<std::string>{},
                  temp_log_path("load"));
     std::cerr << "load: busy-loop process " << load->pid() << "\n";
+  }
+  if (o.pin) {
+    // Before any benchmark child starts: they inherit CPU 0 from here.
+    pin_to_cpu(0, kControlCpu);
+    if (load) pin_to_cpu(load->pid(), kLoadCpu);
+    std::cerr << "pin: benchmark processes on CPU " << kControlCpu << ", load on CPU " << kLoadCpu
+              << "\n";
   }
   if (o.rt) {
     // After the load has started, so that it stays SCHED_OTHER; every later child inherits it.

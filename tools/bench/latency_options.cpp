@@ -46,6 +46,9 @@ Options:
   --rt               run the tracker, the plant peer, the echo and ddsperf under SCHED_FIFO
                      priority 10 (root or CAP_SYS_NICE), as a control loop would be deployed;
                      the load process stays SCHED_OTHER
+  --pin              every benchmark process on CPU 0 and the load (--load) on CPU 1: the
+                     control loop on one core, the other core loaded; misses are then also
+                     matched against the stalls of CPU 0 alone
   --domain N         DDS domain of every process (default 189)
   --tracker PATH     vtt_tracker executable (default: the one built with this benchmark)
   --source-dir DIR   read config/ (vendor XML, QoS, tracker.yaml, scenario) from DIR
@@ -161,6 +164,8 @@ LatencyOptions parse_latency_options(const std::vector<std::string>& args, bool&
       o.load = true;
     } else if (a == "--rt") {
       o.rt = true;
+    } else if (a == "--pin") {
+      o.pin = true;
     } else if (a == "--soak") {
       o.duration_s = 300;
       o.load = true;

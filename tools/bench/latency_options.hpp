@@ -21,6 +21,7 @@ struct LatencyOptions {
   bool json = false;
   bool load = false;       ///< a busy-loop process keeps the other core loaded
   bool rt = false;         ///< every benchmark process under SCHED_FIFO (not the load)
+  bool pin = false;        ///< benchmark processes on CPU 0, the load on CPU 1
   double duration_s = 12;  ///< measured window per mix (tracker)
   double warmup_s = 2;     ///< not counted: discovery tail, the robot starting
   double pingpong_s = 5;   ///< measured window of the plain ping-pong per mix
