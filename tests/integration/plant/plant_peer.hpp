@@ -54,12 +54,22 @@ class PlantPeer {
         }));
   }
 
-  void send(const msg::Command& c) { command_->write(c); }
+  /// Writes a command once the plant's command reader has matched this writer (up to 10 s):
+  /// commands are best effort (config/qos/vtt.yaml), so one written before the match is lost.
+  void send(const msg::Command& c) {
+    if (!command_matched_) {
+      command_matched_ = wait_until([this] { return command_->matched_count() >= 1; }, 10);
+    }
+    command_->write(c);
+  }
   /// Publishes a tube as the planner does (reliable, transient local: a plant that starts later
   /// still gets it).
   void send_tube(const msg::Tube& t) { tube_->write(t); }
   /// Deletes the command writer, as a tracker that exits does.
-  void drop_command_writer() { command_.reset(); }
+  void drop_command_writer() {
+    command_.reset();
+    command_matched_ = false;
+  }
 
   std::vector<Truth> truths() const {
     const std::lock_guard lock(mutex_);
@@ -102,6 +112,7 @@ class PlantPeer {
   std::vector<Truth> truths_;
   std::vector<msg::StateEnclosure> poses_;
   std::optional<msg::DiagnosticStatus> status_value_;
+  bool command_matched_ = false;  // send(): the plant's command reader has matched once
   dds::QosProfiles qos_;
   dds::Participant participant_;
   std::optional<dds::Writer<msg::Command>> command_;

@@ -187,18 +187,29 @@ class RogueRun : public ::testing::TestWithParam<Mix> {
     }
   }
 
-  /// Publishes every bad command; each must be refused by the plant.
+  /// Publishes every bad command; each must be refused by the plant. Commands are best effort
+  /// (config/qos/vtt.yaml): a sample written before the plant's reader has matched this writer
+  /// on its side is dropped, as a real tracker's would be, so a case is sent again (at most
+  /// kCommandTries times, 0.5 s apart) until the plant's counter for it moves.
   void send_commands(RoguePeer& rogue, const SystemWatch& watch, LauncherProcess& launch,
                      const msg::Command& old) {
+    constexpr int kCommandTries = 10;
+    ASSERT_TRUE(PlantPeer::wait_until([&] { return rogue.command_readers() >= 1; }, 30))
+        << "the plant's command reader never matched the rogue writer";
     for (const CommandCase& c : command_cases(old, kFirstRogueSeq)) {
       SCOPED_TRACE("command case: " + c.name);
       const std::string key = std::string(plant_node::status_key::kRefusedPrefix) + c.kind;
       const std::uint64_t before = watch.count("/plant", key);
-      rogue.send(c.make());
+      bool counted = false;
+      for (int k = 0; k < kCommandTries && !counted; ++k) {
+        rogue.send(c.make());
+        counted = PlantPeer::wait_until([&] { return watch.count("/plant", key) > before; }, 0.5);
+      }
+      EXPECT_TRUE(counted ||
+                  PlantPeer::wait_until([&] { return watch.count("/plant", key) > before; }, 5))
+          << key << " stayed at " << before << " after " << kCommandTries << " sends";
       const std::string line = wait_line(launch, "plant-3", c.expect.front(), 5);
       EXPECT_TRUE(contains_all(line, c.expect)) << "line: " << line << "\n" << tail(launch.err());
-      EXPECT_TRUE(PlantPeer::wait_until([&] { return watch.count("/plant", key) > before; }, 5))
-          << key << " stayed at " << before;
       std::cout << "[rogue] command case \"" << c.name << "\": refused: " << line << std::endl;
     }
   }
