@@ -324,7 +324,7 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"tracker_cycle_samples\":" << t.tracker_cycle_us.size()
     << ",\"added_us\":" << json_number(v.added) << ",\"target_met\":" << (v.met ? "true" : "false")
     << ",\"poses\":" << t.poses << ",\"unmatched_commands\":" << t.unmatched
-    << ",\"dds_deadline_events\":" << t.deadline_events
+    << ",\"peer_reader_deadline_events\":" << t.deadline_events
     << ",\"refused_by_plant\":" << t.refused_by_plant
     << ",\"plant_late_wakeups\":" << t.late_wakeups
     << ",\"command_bytes\":" << command_bytes(t.enclosure_steps)

@@ -44,11 +44,14 @@ struct PeerSettings {
 };
 
 struct PeerResult {
-  std::uint64_t poses = 0;            ///< poses sent in the measured window
-  std::uint64_t answered = 0;         ///< ... whose command arrived before its start
-  std::uint64_t misses = 0;           ///< ... whose command came late or never
-  std::uint64_t unmatched = 0;        ///< commands whose start matched no pose (late tracker cycle)
-  std::uint64_t deadline_events = 0;  ///< requested-deadline-missed events on /vtt/cmd
+  std::uint64_t poses = 0;      ///< poses sent in the measured window
+  std::uint64_t answered = 0;   ///< ... whose command arrived before its start
+  std::uint64_t misses = 0;     ///< ... whose command came late or never
+  std::uint64_t unmatched = 0;  ///< commands whose start matched no pose (late tracker cycle)
+  /// Requested-deadline-missed events of this peer's own /vtt/cmd reader, whose deadline is one
+  /// period (the least DDS matches with the tracker's offer), so any jitter fires one: a DDS-level
+  /// count beside `misses`, not the benchmark's deadline miss (a command after its start).
+  std::uint64_t deadline_events = 0;
   std::uint64_t refused_by_plant = 0;        ///< commands the simulated plant could not apply
   std::uint64_t late_wakeups = 0;            ///< pose periods this peer itself woke up too late for
   std::vector<double> latency_us;            ///< per answered pose: write -> command callback
