@@ -209,7 +209,7 @@ ChildProcess start_echo(const LatencyOptions& o, const MixResult& r, int poll_ms
 void measure_tracker(const LatencyOptions& o, MixResult& r) {
   ChildProcess tracker(tracker_argv(o, r.mix.tracker), {}, temp_log_path(r.mix.name + ".tracker"));
   // The paired echo answers with the tracker's command size under config/tracker.yaml; the
-  // size the tracker really sent is checked after the run (paired_bytes vs command_bytes).
+  // size the tracker really sent is reported beside it (command_bytes vs pingpong_bytes).
   ChildProcess echo = start_echo(o, r, 0, kExpectedSteps, kPairedPrefix);
   {
     PeerSettings settings = peer_settings(o, r.mix.plant, true);
@@ -272,6 +272,11 @@ MixResult run_mix(const LatencyOptions& o, const VendorMix& mix) {
   return r;
 }
 
+/// The tracker's RSS growth over the second half of the window (0 if it was never sampled).
+long rss_growth_second_half_kb(const MixResult& r) {
+  return r.tracker_rss_half_kb < 0 ? 0 : r.tracker_rss_last_kb - r.tracker_rss_half_kb;
+}
+
 /// The target is judged against the paired ping-pong (same seconds as the tracker); the
 /// sequential one, measured after the tracker's window, is reported beside it.
 struct Verdict {
@@ -332,8 +337,7 @@ std::string json_line(const LatencyOptions& o, const MixResult& r) {
     << ",\"duration_s\":" << o.duration_s << ",\"load\":" << (o.load ? "true" : "false")
     << ",\"rt\":" << (o.rt ? "true" : "false") << ",\"tracker_rss_peak_kb\":" << r.tracker_hwm_kb
     << ",\"tracker_rss_growth_kb\":" << (r.tracker_rss_last_kb - r.tracker_rss_first_kb)
-    << ",\"tracker_rss_growth_second_half_kb\":"
-    << (r.tracker_rss_half_kb < 0 ? 0 : r.tracker_rss_last_kb - r.tracker_rss_half_kb)
+    << ",\"tracker_rss_growth_second_half_kb\":" << (rss_growth_second_half_kb(r))
     << ",\"echo_rss_peak_kb\":" << r.echo_hwm_kb << ",\"bench_rss_peak_kb\":" << r.bench_hwm_kb
     << ",\"tracker_exit\":" << r.tracker_exit << ",\"machine_stalls\":" << r.machine_stalls
     << ",\"misses_in_machine_stalls\":" << r.misses_in_stalls
@@ -373,8 +377,7 @@ void print_human(const LatencyOptions& o, const MixResult& r) {
       "%-16s RSS peak kB: tracker %ld (growth %ld, over the second half %ld), echo %ld, bench "
       "%ld\n",
       "", r.tracker_hwm_kb, r.tracker_rss_last_kb - r.tracker_rss_first_kb,
-      r.tracker_rss_half_kb < 0 ? 0 : r.tracker_rss_last_kb - r.tracker_rss_half_kb, r.echo_hwm_kb,
-      r.bench_hwm_kb);
+      rss_growth_second_half_kb(r), r.echo_hwm_kb, r.bench_hwm_kb);
 }
 
 /// One mix in this process (the orchestrator's child): the plant peer's participants are the
