@@ -10,6 +10,7 @@
 
 #include "core/planning/dubins_inclusion_propagator.hpp"
 #include "core/planning/integrator_edge_propagator.hpp"
+#include "core/planning/tube_check.hpp"
 
 namespace vtt::planning {
 
@@ -157,6 +158,9 @@ std::optional<PlanResult> BoxRrt::check_problem() const {
   if (is_empty(g) || !g(0).is_bounded() || !g(1).is_bounded()) {
     return fail(PlannerStatus::kInvalidGoal, "goal box is empty or unbounded in x or y");
   }
+  if (!g(0).intersects(s(0)) || !g(1).intersects(s(1))) {
+    return fail(PlannerStatus::kInvalidGoal, "goal box lies outside the workspace");
+  }
   const PoseHalfWidths& m = problem_.margin;
   const bool theta_fits = g(2).is_entire() || g(2).width() >= 2 * m.theta;
   if (g(0).width() < 2 * m.x || g(1).width() < 2 * m.y || !theta_fits) {
@@ -209,6 +213,9 @@ std::optional<StateBox> BoxRrt::goal_terminal(const StateBox& at_end,
   StateBox terminal = at_end;
   if (params_.mode == NodeBoxMode::kTrackingMargin) terminal = hull(at_end, margin_box(nominal));
   if (!inside_goal(terminal, problem_.goal)) return std::nullopt;
+  // The terminal box becomes a tube box: proved valid like every other one (the margin box hulled
+  // in is not covered by the step enclosures, and the goal may overlap an obstacle).
+  if (!checker_->is_valid(terminal)) return std::nullopt;
   return terminal;
 }
 
@@ -230,8 +237,9 @@ bool BoxRrt::try_edge(int from, Control c, Extension& out) {
   child.nominal = dubins_nominal_flow(n0, c, steps.back().t1);
   const bool tracked = params_.mode == NodeBoxMode::kTrackingMargin;
   child.box = tracked ? margin_box(child.nominal) : steps.back().at_end;
-  // A node box that is not itself valid would only produce failing edges.
-  if (!terminal && !checker_->is_valid(child.box)) return false;
+  // Every node box is an edge's start box (certified states): proved valid, also the last one
+  // (which lies in the valid terminal box, so this never rejects a goal edge).
+  if (!checker_->is_valid(child.box)) return false;
   child.parent = from;
   child.time = tree_[from].time + steps.back().t1;
   child.control = c;
@@ -298,7 +306,7 @@ PlanResult BoxRrt::solve(TerminationCondition termination, const ProgressCallbac
   if (progress && !just_reported) progress(p);
   PlanResult result;
   if (solution) {
-    result = build_result(solution->first, solution->second);
+    result = checked(build_result(solution->first, solution->second));
   } else {
     result.status = PlannerStatus::kTimeout;
     result.message = "no tube within " + std::to_string(p.iterations) + " iterations (" +
@@ -309,6 +317,17 @@ PlanResult BoxRrt::solve(TerminationCondition termination, const ProgressCallbac
   result.edges_integrated = integrations_;
   result.elapsed_s = termination.elapsed_s();
   return result;
+}
+
+PlanResult BoxRrt::checked(PlanResult solved) const {
+  const std::vector<std::string> issues =
+      check_tube(solved.tube, *checker_, problem_.initial, problem_.goal);
+  if (issues.empty()) return solved;
+  PlanResult r;
+  r.status = PlannerStatus::kTubeCheckFailed;
+  r.message = "the tube failed its final check (" + issues.front() +
+              "): the edge propagator or the validity checker breaks its contract";
+  return r;
 }
 
 PlanResult BoxRrt::build_result(int goal_node, const StateBox& terminal) const {

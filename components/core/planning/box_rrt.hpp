@@ -3,7 +3,9 @@
 /// state boxes grown towards random samples by validated integration under candidate controls.
 /// An edge is kept (possibly shortened to its valid prefix) only if the enclosure over EVERY
 /// integration step is proved valid by the injected checker; the search succeeds when an end
-/// enclosure lies inside the goal. See plan.hpp for what the resulting tube guarantees.
+/// enclosure (hulled with the margin box) lies inside the goal and is itself proved valid, so
+/// every tube box, the terminal one included, passed the checker. Before kSolved is reported the
+/// whole tube passes check_tube with the same checker. See plan.hpp for what the tube guarantees.
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
@@ -78,6 +80,8 @@ class BoxRrt {
                                         const Eigen::Vector3d& nominal) const;
   double distance_to_goal(const Eigen::Vector3d& p) const;
   PlanResult build_result(int goal_node, const StateBox& terminal) const;
+  // `solved` if its tube passes check_tube with the injected checker, else kTubeCheckFailed.
+  PlanResult checked(PlanResult solved) const;
 
   PlanningProblem problem_;
   BoxRrtParams params_;

@@ -14,6 +14,8 @@ std::string_view to_string(PlannerStatus status) noexcept {
       return "invalid_goal";
     case PlannerStatus::kStartInCollision:
       return "start_in_collision";
+    case PlannerStatus::kTubeCheckFailed:
+      return "tube_check_failed";
   }
   return "unknown";
 }

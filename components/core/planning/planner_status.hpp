@@ -6,14 +6,19 @@
 namespace vtt::planning {
 
 enum class PlannerStatus {
-  kSolved,            ///< a tube from the initial box to the goal was found and checked
-  kTimeout,           ///< the termination condition (iterations or time) stopped the search
-  kInvalidStart,      ///< the initial box is empty, unbounded, or its margin box is not free
-  kInvalidGoal,       ///< the goal is empty, outside the workspace, or cannot hold a margin box
+  kSolved,        ///< a tube from the initial box to the goal was found and checked
+  kTimeout,       ///< the termination condition (iterations or time) stopped the search
+  kInvalidStart,  ///< the initial box is empty, unbounded, or its margin box is not free
+  kInvalidGoal,  ///< the goal is empty, unbounded, outside the workspace, or narrower than a margin
+                 ///< box
   kStartInCollision,  ///< the initial box is not proved inside the workspace and obstacle-free
+  /// A tube was found but failed the final check_tube (an edge propagator or validity checker
+  /// that breaks its contract); no tube is returned.
+  kTubeCheckFailed,
 };
 
-/// "solved", "timeout", "invalid_start", "invalid_goal", "start_in_collision".
+/// "solved", "timeout", "invalid_start", "invalid_goal", "start_in_collision",
+/// "tube_check_failed".
 std::string_view to_string(PlannerStatus status) noexcept;
 
 }  // namespace vtt::planning

@@ -1,5 +1,6 @@
 vtt_add_test(planning_unit_test
   SOURCES
+    box_rrt_goal_obstacle_test.cpp
     box_rrt_test.cpp
     dubins_inclusion_propagator_test.cpp
     tube_check_test.cpp
