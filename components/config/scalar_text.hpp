@@ -25,9 +25,16 @@ std::optional<bool> parse_bool(std::string_view text);
 /// The integer spelled by `text`; nullopt when it is not integer syntax or overflows int64.
 std::optional<std::int64_t> parse_integer(std::string_view text);
 
-/// The number spelled by `text` (integer or real syntax, including .inf/.nan); nullopt when it is
-/// not a number or its magnitude overflows a double.
-std::optional<double> parse_real(std::string_view text);
+/// Which double a decimal becomes: the nearest one, or the closest one on a chosen side of the
+/// exact decimal value (kDown: the largest double <= it, kUp: the smallest double >= it). A
+/// decimal that is exactly a double (0.5, 2, -0.375) becomes that double in every mode.
+enum class Rounding { kNearest, kDown, kUp };
+
+/// The number spelled by `text` (integer or real syntax, including .inf/.nan) rounded as asked;
+/// nullopt when it is not a number or its magnitude overflows a double (kUp of a decimal just
+/// above the largest double overflows although its nearest double does not). Where the bound
+/// of a real quantity is read, the direction makes `0.1` covered whatever its nearest double is.
+std::optional<double> parse_real(std::string_view text, Rounding rounding = Rounding::kNearest);
 
 /// True when `text` has integer syntax (whether or not it fits in 64 bits).
 bool has_integer_syntax(std::string_view text);

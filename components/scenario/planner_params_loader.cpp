@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/directed_read.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace vtt::scenario {
@@ -13,15 +14,15 @@ namespace {
 
 using config::ConfigNode;
 
+// Candidate controls are commands, not bounds: any double within the control bounds (read
+// inward) is sound. The other planner numbers are tuning (edge duration, goal bias, heading
+// weight, time limit): the planner proves its tube with the doubles they become, so they are
+// read to nearest.
 std::vector<double> candidates(const ConfigNode& node, std::string_view key, double lo, double hi) {
   std::vector<double> values;
   const std::optional<ConfigNode> list = node.find(key);
   if (!list) return values;
-  for (const ConfigNode& item : list->elements()) {
-    const double v = item.as_double();
-    if (v < lo || v > hi) item.fail_out_of_range(lo, hi);
-    values.push_back(v);
-  }
+  for (const ConfigNode& item : list->elements()) values.push_back(read_within(item, lo, hi));
   if (values.empty()) list->fail("expected at least one value (or leave the key out)");
   return values;
 }

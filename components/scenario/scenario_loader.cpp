@@ -5,6 +5,7 @@
 
 #include "config/scalar_text.hpp"
 #include "config/yaml_loader.hpp"
+#include "scenario/directed_read.hpp"
 #include "scenario/planner_params_loader.hpp"
 
 namespace vtt::scenario {
@@ -12,63 +13,77 @@ namespace vtt::scenario {
 namespace {
 
 using config::ConfigNode;
-
-Interval interval_of(const ConfigNode& node) {
-  const config::Bounds b = node.as_bounds();
-  return {b.lower, b.upper};
-}
+using config::Rounding;
 
 // A bounds key whose width must be > 0 (a degenerate workspace or obstacle is a typo).
-Interval proper_interval(const ConfigNode& parent, std::string_view key) {
+Interval proper_interval(const ConfigNode& parent, std::string_view key, Direction direction) {
   const ConfigNode node = parent.at(key);
-  const Interval i = interval_of(node);
-  if (!(i.upper() > i.lower())) node.fail("expected lower < upper");
-  return i;
+  const config::Bounds written = node.as_bounds();
+  if (!(written.upper > written.lower)) node.fail("expected lower < upper");
+  return read_interval(node, direction);
 }
 
-PlanarBox planar_box(const ConfigNode& node) {
+PlanarBox planar_box(const ConfigNode& node, Direction direction) {
   node.expect_only({"x", "y"});
   // Every value is read before the box is filled: an Eigen comma initializer left short by an
   // exception asserts in its destructor (the config fuzzer's first find: abort, not an error).
-  const Interval x = proper_interval(node, "x");
-  const Interval y = proper_interval(node, "y");
+  const Interval x = proper_interval(node, "x", direction);
+  const Interval y = proper_interval(node, "y", direction);
   PlanarBox b;
   b << x, y;
   return b;
 }
 
-Interval heading(const ConfigNode& parent, bool allow_any) {
+Interval heading(const ConfigNode& parent, bool allow_any, Direction direction) {
   const ConfigNode node = parent.at("theta");
   if (node.is_scalar() && node.as_string() == "any") {
     if (!allow_any) node.fail("the initial heading must be bounded, not 'any'");
     return Interval::entire();
   }
-  return interval_of(node);
+  return read_interval(node, direction);
 }
 
-StateBox state_box(const ConfigNode& node, bool allow_any_heading) {
+// The start box (outward, heading bounded) or the goal box (inward, heading may be 'any').
+StateBox state_box(const ConfigNode& node, Direction direction) {
   node.expect_only({"x", "y", "theta"});
-  const Interval x = interval_of(node.at("x"));
-  const Interval y = interval_of(node.at("y"));
-  const Interval theta = heading(node, allow_any_heading);
+  const Interval x = read_interval(node.at("x"), direction);
+  const Interval y = read_interval(node.at("y"), direction);
+  const Interval theta = heading(node, direction == Direction::kInward, direction);
   StateBox b;
   b << x, y, theta;  // values first: see planar_box
   return b;
 }
 
+// Half-widths of the pose enclosure and of the tracking margin, rounded up (see the header).
 PoseHalfWidths half_widths(const ConfigNode& node) {
   node.expect_only({"x", "y", "theta"});
-  return {node.required_non_negative("x"), node.required_non_negative("y"),
-          node.required_non_negative("theta")};
+  const ConfigNode x = node.at("x");
+  const ConfigNode y = node.at("y");
+  const ConfigNode theta = node.at("theta");
+  for (const ConfigNode& c : {x, y, theta}) (void)c.as_non_negative();
+  return {read_real(x, Rounding::kUp), read_real(y, Rounding::kUp),
+          read_real(theta, Rounding::kUp)};
 }
 
+// The control bounds limit what may be commanded: read inward (see the header).
 ControlBounds controls(const ConfigNode& node) {
   node.expect_only({"v", "u"});
-  const config::Bounds v = node.at("v").as_bounds();
-  const config::Bounds u = node.at("u").as_bounds();
-  if (!(v.lower > 0))
+  const Interval v = read_interval(node.at("v"), Direction::kInward);
+  const Interval u = read_interval(node.at("u"), Direction::kInward);
+  if (!(v.lower() > 0))
     node.at("v").fail("the minimum speed must be > 0 (flatness is singular at v = 0)");
-  return {v.lower, v.upper, u.lower, u.upper};
+  return {v.lower(), v.upper(), u.lower(), u.upper()};
+}
+
+// Disturbance bounds are assumptions of the proof: rounded up (see the header).
+ActuationDisturbance disturbance(const ConfigNode& node) {
+  node.expect_only({"speed_relative", "turn_rate"});
+  const ConfigNode dv = node.at("speed_relative");
+  const ConfigNode du = node.at("turn_rate");
+  const ActuationDisturbance d{read_real(dv, Rounding::kUp), read_real(du, Rounding::kUp)};
+  if (!(d.dv >= 0.0 && d.dv <= 0.5)) dv.fail_out_of_range(0.0, 0.5);  // 0.5 is a double
+  (void)du.as_non_negative();
+  return d;
 }
 
 void check_margin(const ConfigNode& node, const PoseHalfWidths& margin,
@@ -140,15 +155,15 @@ Scenario scenario_from(const ConfigNode& root) {
                     "sensor", "tracking_margin", "planner"});
   Scenario s;
   s.name = root.required<std::string>("name");
-  s.workspace = planar_box(root.at("workspace"));
-  for (const ConfigNode& o : root.at("obstacles").elements()) s.obstacles.push_back(planar_box(o));
-  s.initial = state_box(root.at("initial"), false);
-  s.goal = state_box(root.at("goal"), true);
+  // The direction of every number: the header's table.
+  s.workspace = planar_box(root.at("workspace"), Direction::kInward);
+  for (const ConfigNode& o : root.at("obstacles").elements()) {
+    s.obstacles.push_back(planar_box(o, Direction::kOutward));
+  }
+  s.initial = state_box(root.at("initial"), Direction::kOutward);
+  s.goal = state_box(root.at("goal"), Direction::kInward);
   s.controls = controls(root.at("controls"));
-  const ConfigNode dist = root.at("disturbance");
-  dist.expect_only({"speed_relative", "turn_rate"});
-  s.disturbance = {dist.required_in_range<double>("speed_relative", 0.0, 0.5),
-                   dist.required_non_negative("turn_rate")};
+  s.disturbance = disturbance(root.at("disturbance"));
   s.sensor = half_widths(root.at("sensor"));
   s.tracking_margin = half_widths(root.at("tracking_margin"));
   check_margin(root.at("tracking_margin"), s.tracking_margin, s.sensor);

@@ -29,6 +29,26 @@
 ///     mode: tracking_margin                          # or open_loop
 ///     enclosure: closed_form                         # or taylor_model (core/ode integrator)
 ///
+/// Numbers are the specification: a decimal is read as the closest double on the side that keeps
+/// the proof sound for what the key means, whatever double is nearest to it (`0.1` is covered;
+/// exact decimals such as 0.5 or 2.5 stay exact; scenario/directed_read.hpp):
+///   obstacles          outward (lower down, upper up): what must be avoided only grows
+///   workspace, goal    inward (lower up, upper down): where the plan may go, what it must reach;
+///                      goal theta too (`any` stays any)
+///   initial            outward, theta too: every start state the decimals allow is planned for
+///   controls v, u      inward: they limit what may be commanded (the tracker clamps its commands
+///                      to them, the plant's gate refuses commands outside them, the planner's
+///                      candidates lie within them), so every command sent is within the decimals;
+///                      candidate speeds and turn rates written at a bound are moved onto it
+///   disturbance        up: bounds the proof assumes on what the plant's actuators do
+///   sensor             up: the pose enclosure's half-widths must cover the sensor's error
+///   tracking_margin    up: soundness does not depend on it (the planner proves each margin box
+///                      clear with the doubles, the tracker proves the robot stays in the boxes
+///                      it receives); up so that the corridor reserved around the nominal path is
+///                      at least the one written, like the sensor half-widths it must exceed
+///   planner            to nearest: tuning, used as the doubles they become
+/// Pi expressions are not part of the format: headings are decimals, rounded as above.
+///
 /// Where a value is wrong the error says file:line:column, the key path and what is wrong
 /// (vtt::config::ConfigError). A start in collision is NOT a load error: it is a planner status.
 #include <filesystem>

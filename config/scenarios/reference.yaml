@@ -26,3 +26,7 @@ planner:
   max_edge_attempts: 3
   progress_every: 500
   mode: tracking_margin
+# Every decimal above means its exact value: the loader reads each bound as the closest double on
+# its safe side (obstacles and the start box grow; workspace, goal and controls shrink;
+# disturbance, sensor and margins grow), so 0.9 covers the real 0.9 and the start headings hold
+# both 17-digit decimals written. Exact decimals (2.5, 0.5) stay exact.

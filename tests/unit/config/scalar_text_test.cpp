@@ -44,6 +44,32 @@ TEST(ScalarText, ParsesNumbersExactly) {
   EXPECT_FALSE(parse_bool("maybe"));
 }
 
+// Directed reading, checked here with nextafter and known facts about the doubles nearest to
+// decimals; tests/unit/scenario/directed_read_test.cpp checks it against MPFR.
+TEST(ScalarText, ParsesDecimalsToEitherSide) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // The double nearest 0.1 is above 0.1, the one nearest 0.15 below 0.15.
+  EXPECT_EQ(parse_real("0.1", Rounding::kDown), std::nextafter(0.1, 0.0));
+  EXPECT_EQ(parse_real("0.1", Rounding::kUp), 0.1);
+  EXPECT_EQ(parse_real("0.15", Rounding::kDown), 0.15);
+  EXPECT_EQ(parse_real("0.15", Rounding::kUp), std::nextafter(0.15, 1.0));
+  EXPECT_EQ(parse_real("-0.1", Rounding::kUp), -std::nextafter(0.1, 0.0));
+  EXPECT_EQ(parse_real("1e-3", Rounding::kDown), std::nextafter(1e-3, 0.0));
+  // Exact decimals stay exact, whatever the spelling.
+  for (const char* text : {"0.5", "2", "+2.50", "-0.375", "1e3", ".25", "4.", "0"}) {
+    EXPECT_EQ(parse_real(text, Rounding::kDown), parse_real(text)) << text;
+    EXPECT_EQ(parse_real(text, Rounding::kUp), parse_real(text)) << text;
+  }
+  // 2^53 + 1 is halfway between two doubles; its nearest (ties to even) is 2^53.
+  EXPECT_EQ(parse_real("9007199254740993", Rounding::kDown), 9007199254740992.0);
+  EXPECT_EQ(parse_real("9007199254740993", Rounding::kUp), 9007199254740994.0);
+  // Just above the largest double: nearest and down are the largest double, up overflows.
+  EXPECT_EQ(parse_real("1.7976931348623158e308"), std::numeric_limits<double>::max());
+  EXPECT_FALSE(parse_real("1.7976931348623158e308", Rounding::kUp));
+  EXPECT_EQ(parse_real(".inf", Rounding::kDown), kInf);
+  EXPECT_FALSE(parse_real("abc", Rounding::kUp));
+}
+
 TEST(ScalarText, FormatsRealsShortestRoundTrip) {
   EXPECT_EQ(format_real(0.1), "0.1");
   EXPECT_EQ(format_real(-2.0), "-2");

@@ -2,16 +2,19 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
 #include "../core/planning/reference_scenario.hpp"
 #include "config/config_error.hpp"
 #include "config/yaml_loader.hpp"
+#include "decimal_oracle.hpp"
 
 namespace vtt::scenario {
 namespace {
@@ -20,27 +23,139 @@ const std::filesystem::path kScenarios = std::filesystem::path(VTT_SOURCE_DIR) /
 
 bool same(const StateBox& a, const StateBox& b) { return a == b; }
 
+// Within one ulp of `near` on the side of `outer`, or equal (the decimal was exact).
+bool one_ulp_out(double value, double near, double outer) {
+  return value == near || value == std::nextafter(near, outer);
+}
+
 TEST(ScenarioLoader, ReferenceFileIsTheIssueScenario) {
   const Scenario s = load_scenario(kScenarios / "reference.yaml");
   const Scenario ref = test::reference_scenario();
   EXPECT_EQ(s.name, "reference");
+  // Exact decimals (0, 10, 2.5, 8, 9.5, 1.0, ...) load exactly.
   EXPECT_TRUE(s.workspace == ref.workspace);
   ASSERT_EQ(s.obstacles.size(), 2U);
   EXPECT_TRUE(s.obstacles[0] == ref.obstacles[0]);
   EXPECT_TRUE(s.obstacles[1] == ref.obstacles[1]);
-  EXPECT_TRUE(same(s.initial, ref.initial));
   EXPECT_TRUE(same(s.goal, ref.goal));
   EXPECT_TRUE(s.goal(2).is_entire());
-  EXPECT_EQ(s.controls.v_min, 0.2);
+  // 0.9, 1.1 and the headings are not doubles: the start box is the nearest one grown by at most
+  // an ulp per side.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(one_ulp_out(s.initial(i).lower(), ref.initial(i).lower(), -1e300)) << i;
+    EXPECT_TRUE(one_ulp_out(s.initial(i).upper(), ref.initial(i).upper(), 1e300)) << i;
+  }
+  EXPECT_EQ(s.controls.v_min, 0.2);  // the nearest double to 0.2 is above it: already inward
   EXPECT_EQ(s.controls.u_max, 1.0);
-  EXPECT_EQ(s.disturbance.dv, 0.02);
+  EXPECT_EQ(s.disturbance.dv, 0.02);  // nearest to 0.02 and 0.01 are above: already outward
   EXPECT_EQ(s.disturbance.du, 0.02);
   EXPECT_EQ(s.sensor.theta, 0.01);
   EXPECT_EQ(s.tracking_margin.x, ref.tracking_margin.x);
-  EXPECT_EQ(s.tracking_margin.theta, ref.tracking_margin.theta);
+  EXPECT_EQ(s.tracking_margin.theta, std::nextafter(0.15, 1.0));  // nearest 0.15 is below it
   EXPECT_EQ(s.planner.max_iterations, ref.planner.max_iterations);
   EXPECT_EQ(s.planner.steps_per_edge, 4);
   EXPECT_TRUE(std::isinf(s.planner.max_time_s));
+}
+
+// Every number of this scenario is a decimal that no double equals; each must load to the double
+// on the safe side of the decimal written, and to the closest such double.
+constexpr const char* kInexact = R"(name: decimals
+workspace: {x: [0.1, 9.7], y: [0.3, 9.9]}
+obstacles:
+  - {x: [2.1, 3.3], y: [0.1, 6.7]}
+  - {x: [5.3, 6.1], y: [3.9, 9.9]}
+initial: {x: [0.7, 1.1], y: [0.9, 1.3], theta: [1.3, 1.7]}
+goal: {x: [7.9, 9.3], y: [0.3, 2.7], theta: [-0.3, 0.7]}
+controls: {v: [0.3, 0.9], u: [-0.7, 0.9]}
+disturbance: {speed_relative: 0.03, turn_rate: 0.07}
+sensor: {x: 0.03, y: 0.07, theta: 0.015}
+tracking_margin: {x: 0.3, y: 0.7, theta: 0.15}
+planner:
+  speeds: [0.3, 0.9]
+  turn_rates: [-0.7, 0, 0.9]
+)";
+
+enum class Safe { kDown, kUp };  // the safe side: the loaded double <= or >= the decimal
+
+struct Field {
+  std::string name;
+  double loaded;
+  std::string text;
+  Safe safe;
+};
+
+void expect_safe_and_tight(const Field& f) {
+  const double oracle = test::mpfr_decimal(f.text, f.safe == Safe::kDown ? MPFR_RNDD : MPFR_RNDU);
+  ASSERT_FALSE(test::exact_decimal(f.text)) << f.name << ": the test wants inexact decimals";
+  // loaded <= decimal  <=>  loaded <= RNDD(decimal), since loaded is a double (and >= likewise).
+  std::ostringstream both;
+  both << std::setprecision(17) << " (loaded " << f.loaded << ", closest safe " << oracle << ")";
+  if (f.safe == Safe::kDown) {
+    EXPECT_LE(f.loaded, oracle) << f.name << " = " << f.text << " must load <= " << f.text
+                                << both.str();
+  } else {
+    EXPECT_GE(f.loaded, oracle) << f.name << " = " << f.text << " must load >= " << f.text
+                                << both.str();
+  }
+  EXPECT_EQ(f.loaded, oracle) << f.name << " = " << f.text << ": not the closest safe double"
+                              << both.str();
+}
+
+TEST(ScenarioLoader, DecimalsLoadOnTheSafeSide) {
+  const Scenario s = scenario_from(config::parse_yaml_text(kInexact, "decimals.yaml"));
+  const Safe lo = Safe::kDown;
+  const Safe hi = Safe::kUp;
+  ASSERT_EQ(s.obstacles.size(), 2U);
+  const Field fields[] = {
+      // The workspace and the goal shrink: what the plan may use or must reach.
+      {"workspace.x.lower", s.workspace(0).lower(), "0.1", hi},
+      {"workspace.x.upper", s.workspace(0).upper(), "9.7", lo},
+      {"workspace.y.lower", s.workspace(1).lower(), "0.3", hi},
+      {"workspace.y.upper", s.workspace(1).upper(), "9.9", lo},
+      {"goal.x.lower", s.goal(0).lower(), "7.9", hi},
+      {"goal.x.upper", s.goal(0).upper(), "9.3", lo},
+      {"goal.y.lower", s.goal(1).lower(), "0.3", hi},
+      {"goal.y.upper", s.goal(1).upper(), "2.7", lo},
+      {"goal.theta.lower", s.goal(2).lower(), "-0.3", hi},
+      {"goal.theta.upper", s.goal(2).upper(), "0.7", lo},
+      // Obstacles and the start box grow: what must be avoided or may hold the robot.
+      {"obstacles[0].x.lower", s.obstacles[0](0).lower(), "2.1", lo},
+      {"obstacles[0].x.upper", s.obstacles[0](0).upper(), "3.3", hi},
+      {"obstacles[0].y.lower", s.obstacles[0](1).lower(), "0.1", lo},
+      {"obstacles[0].y.upper", s.obstacles[0](1).upper(), "6.7", hi},
+      {"obstacles[1].x.lower", s.obstacles[1](0).lower(), "5.3", lo},
+      {"obstacles[1].x.upper", s.obstacles[1](0).upper(), "6.1", hi},
+      {"obstacles[1].y.lower", s.obstacles[1](1).lower(), "3.9", lo},
+      {"obstacles[1].y.upper", s.obstacles[1](1).upper(), "9.9", hi},
+      {"initial.x.lower", s.initial(0).lower(), "0.7", lo},
+      {"initial.x.upper", s.initial(0).upper(), "1.1", hi},
+      {"initial.y.lower", s.initial(1).lower(), "0.9", lo},
+      {"initial.y.upper", s.initial(1).upper(), "1.3", hi},
+      {"initial.theta.lower", s.initial(2).lower(), "1.3", lo},
+      {"initial.theta.upper", s.initial(2).upper(), "1.7", hi},
+      // Control bounds shrink: they limit what may be commanded.
+      {"controls.v.lower", s.controls.v_min, "0.3", hi},
+      {"controls.v.upper", s.controls.v_max, "0.9", lo},
+      {"controls.u.lower", s.controls.u_min, "-0.7", hi},
+      {"controls.u.upper", s.controls.u_max, "0.9", lo},
+      // Disturbance and sensor bounds and tracking margins grow.
+      {"disturbance.speed_relative", s.disturbance.dv, "0.03", hi},
+      {"disturbance.turn_rate", s.disturbance.du, "0.07", hi},
+      {"sensor.x", s.sensor.x, "0.03", hi},
+      {"sensor.y", s.sensor.y, "0.07", hi},
+      {"sensor.theta", s.sensor.theta, "0.015", hi},
+      {"tracking_margin.x", s.tracking_margin.x, "0.3", hi},
+      {"tracking_margin.y", s.tracking_margin.y, "0.7", hi},
+      {"tracking_margin.theta", s.tracking_margin.theta, "0.15", hi},
+  };
+  for (const Field& f : fields) expect_safe_and_tight(f);
+  // Candidate controls written at a bound are commands within the (shrunk) bounds.
+  for (const double v : s.planner.speeds) {
+    EXPECT_TRUE(s.controls.v_min <= v && v <= s.controls.v_max) << v;
+  }
+  for (const double u : s.planner.turn_rates) {
+    EXPECT_TRUE(s.controls.u_min <= u && u <= s.controls.u_max) << u;
+  }
 }
 
 TEST(ScenarioLoader, EveryShippedScenarioLoads) {
@@ -93,6 +208,10 @@ TEST(ScenarioLoader, BadFilesSayWhereAndWhat) {
       {"goal: {x: [8, 9.5]", "goal: {x: [18, 19.5]", "has no point in the workspace"},
       {"goal: {x: [8, 9.5], y: [0.5, 2.5]", "goal: {x: [2.6, 3.4], y: [0.5, 2.5]",
        "goal: the goal box"},
+      // A goal that shrinks to nothing: no double is the decimal 8.1.
+      {"goal: {x: [8, 9.5]", "goal: {x: [8.1, 8.1]", "goal.x: no double lies in [8.1, 8.1]"},
+      // A candidate control beyond a bound by more than the rounding of its decimal.
+      {"seed: 1", "seed: 1\n  speeds: [1.0000001]", "planner.speeds[0]"},
   };
   for (const Case& c : cases) {
     const std::string message = error_for(c.from, c.to);
