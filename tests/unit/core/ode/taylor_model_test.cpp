@@ -1,10 +1,14 @@
 // Taylor-model arithmetic: every operation's result, evaluated at sample points of the domain,
-// must enclose the exact operation applied to the operands' values (computed in long double
-// from the operands' polynomial values; the operands here have zero remainders so their values
-// are exact up to the long double evaluation).
+// and every range bound must contain the exact value of the operation applied to the operands'
+// values. The reference is MPFR at 512 bits with directed rounding: an operand here has zero
+// remainder, so its value at a point is a sum of products of doubles (each product exact in 212
+// bits), and the reference carries an interval [lo, hi] around each exact value, rounded down
+// and up. A result passes only if it contains that whole interval: containment is proved, with no
+// tolerance.
 #include "core/ode/taylor_model.hpp"
 
 #include <gtest/gtest.h>
+#include <mpfr.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,23 +18,99 @@
 namespace vtt {
 namespace {
 
-long double poly_value(const TaylorModel& t, const std::vector<double>& xi) {
-  const MonomialBasis& b = t.basis();
-  long double s = 0;
-  for (int m = 0; m < b.size(); ++m) {
-    long double term = t[m];
-    for (int v = 0; v < b.variables(); ++v) {
-      for (int e = 0; e < b.exponents(m)[v]; ++e) term *= xi[v];
+constexpr mpfr_prec_t kPrecision = 512;
+
+/// An interval [lo, hi] of MPFR numbers that contains an exact real.
+class MpRange {
+ public:
+  MpRange() {
+    mpfr_init2(lo_, kPrecision);
+    mpfr_init2(hi_, kPrecision);
+    mpfr_set_zero(lo_, 1);
+    mpfr_set_zero(hi_, 1);
+  }
+  ~MpRange() {
+    mpfr_clear(lo_);
+    mpfr_clear(hi_);
+  }
+  MpRange(const MpRange& o) : MpRange() { *this = o; }
+  MpRange& operator=(const MpRange& o) {
+    mpfr_set(lo_, o.lo_, MPFR_RNDD);
+    mpfr_set(hi_, o.hi_, MPFR_RNDU);
+    return *this;
+  }
+
+  friend MpRange operator+(const MpRange& a, const MpRange& b) {
+    MpRange r;
+    mpfr_add(r.lo_, a.lo_, b.lo_, MPFR_RNDD);
+    mpfr_add(r.hi_, a.hi_, b.hi_, MPFR_RNDU);
+    return r;
+  }
+  friend MpRange operator-(const MpRange& a, const MpRange& b) {
+    MpRange r;
+    mpfr_sub(r.lo_, a.lo_, b.hi_, MPFR_RNDD);
+    mpfr_sub(r.hi_, a.hi_, b.lo_, MPFR_RNDU);
+    return r;
+  }
+  friend MpRange operator*(const MpRange& a, const MpRange& b) {
+    MpRange r, p;
+    mpfr_set_inf(r.lo_, 1);
+    mpfr_set_inf(r.hi_, -1);
+    for (mpfr_srcptr x : {a.lo_, a.hi_}) {
+      for (mpfr_srcptr y : {b.lo_, b.hi_}) {
+        mpfr_mul(p.lo_, x, y, MPFR_RNDD);
+        mpfr_mul(p.hi_, x, y, MPFR_RNDU);
+        mpfr_min(r.lo_, r.lo_, p.lo_, MPFR_RNDD);
+        mpfr_max(r.hi_, r.hi_, p.hi_, MPFR_RNDU);
+      }
     }
-    s += term;
+    return r;
+  }
+  friend MpRange operator*(const MpRange& a, double k) { return a * MpRange::of(k); }
+
+  /// sin or cos of the range: f(lo) rounded outward, widened by hi - lo (both are 1-Lipschitz).
+  MpRange apply(int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t)) const {
+    MpRange r, w;
+    mpfr_sub(w.hi_, hi_, lo_, MPFR_RNDU);
+    f(r.lo_, lo_, MPFR_RNDD);
+    f(r.hi_, lo_, MPFR_RNDU);
+    mpfr_sub(r.lo_, r.lo_, w.hi_, MPFR_RNDD);
+    mpfr_add(r.hi_, r.hi_, w.hi_, MPFR_RNDU);
+    return r;
+  }
+
+  static MpRange of(double x) {
+    MpRange r;
+    mpfr_set_d(r.lo_, x, MPFR_RNDD);  // exact
+    mpfr_set_d(r.hi_, x, MPFR_RNDU);
+    return r;
+  }
+
+  /// The exact real is proved inside [i.lower(), i.upper()].
+  bool inside(const Interval& i) const {
+    return mpfr_cmp_d(lo_, i.lower()) >= 0 && mpfr_cmp_d(hi_, i.upper()) <= 0;
+  }
+
+ private:
+  mpfr_t lo_, hi_;
+};
+
+/// The value of t's polynomial at xi (t's remainder is zero in these tests).
+MpRange poly_value(const TaylorModel& t, const std::vector<double>& xi) {
+  const MonomialBasis& b = t.basis();
+  MpRange s;
+  for (int m = 0; m < b.size(); ++m) {
+    MpRange term = MpRange::of(t[m]);
+    for (int v = 0; v < b.variables(); ++v) {
+      for (int e = 0; e < b.exponents(m)[v]; ++e) term = term * xi[v];
+    }
+    s = s + term;
   }
   return s;
 }
 
-bool encloses(const TaylorModel& t, const std::vector<double>& xi, long double exact) {
-  const Interval e = t.evaluate(xi);
-  const long double tol = 1e-18L * (1 + std::fabs(exact));
-  return e.lower() <= exact + tol && exact - tol <= e.upper();
+bool encloses(const TaylorModel& t, const std::vector<double>& xi, const MpRange& exact) {
+  return exact.inside(t.evaluate(xi));
 }
 
 TaylorModel random_model(const MonomialBasis& b, std::mt19937_64& rng, double scale) {
@@ -73,15 +153,16 @@ TEST(TaylorModel, OperationsEncloseExactValues) {
       for (int k = 0; k < 40; ++k) {
         std::vector<double> xi(vars);
         for (double& x : xi) x = k < 2 ? (k == 0 ? -1.0 : 1.0) : u(rng);
-        const long double va = poly_value(a, xi);
-        const long double vc = poly_value(c, xi);
+        const MpRange va = poly_value(a, xi);
+        const MpRange vc = poly_value(c, xi);
         EXPECT_TRUE(encloses(sum, xi, va + vc));
         EXPECT_TRUE(encloses(diff, xi, va - vc));
         EXPECT_TRUE(encloses(prod, xi, va * vc));
-        EXPECT_TRUE(encloses(scaled, xi, va * 0.3L) && encloses(scaled, xi, va * 0.31L));
-        EXPECT_TRUE(encloses(s, xi, std::sin(va))) << vars << " " << trial;
-        EXPECT_TRUE(encloses(co, xi, std::cos(va)));
-        EXPECT_TRUE(ba.lower() <= va + 1e-15L && va - 1e-15L <= ba.upper());
+        // Both ends of the scale factor (the doubles 0.3 and 0.31 that bound it).
+        EXPECT_TRUE(encloses(scaled, xi, va * 0.3) && encloses(scaled, xi, va * 0.31));
+        EXPECT_TRUE(encloses(s, xi, va.apply(mpfr_sin))) << vars << " " << trial;
+        EXPECT_TRUE(encloses(co, xi, va.apply(mpfr_cos)));
+        EXPECT_TRUE(va.inside(ba)) << vars << " " << trial << " " << k;  // the range bound
       }
     }
   }

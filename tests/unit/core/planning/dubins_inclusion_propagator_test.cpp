@@ -1,6 +1,7 @@
 // Soundness of the closed-form differential-inclusion enclosure against an independent
 // reference: the exact Dubins flow (DubinsCar::flow, long double) under piecewise-constant
-// disturbances redrawn every 5 ms, from random start states. Zero escapes is the only pass.
+// disturbances redrawn every 5 ms (at the bounds, inside them, or mixed), from every corner and
+// face of the start box and from inside it. Zero escapes is the only pass.
 #include "core/planning/dubins_inclusion_propagator.hpp"
 
 #include <gtest/gtest.h>
@@ -9,22 +10,13 @@
 #include <random>
 #include <vector>
 
+#include "../box_samples.hpp"
 #include "core/model/dubins_car.hpp"
 
 namespace vtt::planning {
 namespace {
 
 using Vec3L = Eigen::Matrix<long double, 3, 1>;
-
-bool inside(const StateBox& b, const Vec3L& x) {
-  for (int i = 0; i < 3; ++i) {
-    if (!(static_cast<long double>(b(i).lower()) <= x(i) &&
-          x(i) <= static_cast<long double>(b(i).upper()))) {
-      return false;
-    }
-  }
-  return true;
-}
 
 StateBox box_around(double x, double y, double th, double rx, double ry, double rth) {
   StateBox b;
@@ -51,35 +43,35 @@ struct Case {
   int steps;
 };
 
-// Simulates from x0 with (d, e) redrawn every `period` seconds; checks each step's boxes at
-// 20 instants per step and at the step ends. Returns the number of escapes.
+// Simulates run `run` of the start box (test::run_plan: corners and faces under each disturbance
+// pattern, then interior points) with (d, e) redrawn every `period` seconds; checks each step's
+// boxes at 4 instants per piece and at the step ends. Returns the number of escapes.
 int escapes_for(const DubinsInclusionPropagator& prop, const StateBox& start, Control c,
-                double step, int steps, std::mt19937_64& rng, bool bang_bang) {
+                double step, int steps, std::mt19937_64& rng, long run) {
   std::vector<StepEnclosure> enc;
   prop.propagate(start, c, step, steps, [&](const StepEnclosure& s) {
     enc.push_back(s);
     return true;
   });
   EXPECT_EQ(static_cast<int>(enc.size()), steps);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double period = 0.005, dv = 0.02, du = 0.02;
-  auto draw = [&](double bound) {
-    return bang_bang ? (unit(rng) < 0.5 ? -bound : bound) : bound * (2 * unit(rng) - 1);
-  };
-  Vec3L x;
-  for (int i = 0; i < 3; ++i) x(i) = start(i).lower() + unit(rng) * start(i).width();
+  const test::RunPlan plan = test::run_plan(run, 3, 3);
+  const test::DisturbanceDraw how = test::draw_for_run(plan.pattern);
+  Vec3L x = test::box_sample<long double>(start, plan.sample, rng);
   int escapes = 0;
+  long pieces = 0;
   const int per_step = static_cast<int>(std::lround(step / period));
   for (int k = 0; k < steps; ++k) {
-    for (int j = 0; j < per_step; ++j) {
-      const long double v = c.v * (1.0L + draw(dv)), u = c.u + draw(du);
+    for (int j = 0; j < per_step; ++j, ++pieces) {
+      const long double v = c.v * (1.0L + test::draw_disturbance(dv, how, rng));
+      const long double u = c.u + test::draw_disturbance(du, how, rng);
       for (int q = 1; q <= 4; ++q) {  // inside the piece too, not only at switches
         const Vec3L xq = DubinsCar::flow<long double>(x, v, u, period * q / 4.0L);
-        if (!inside(enc[k].over_step, xq)) ++escapes;
+        if (!test::reference_in_box(enc[k].over_step, xq, pieces + 1)) ++escapes;
       }
       x = DubinsCar::flow<long double>(x, v, u, period);
     }
-    if (!inside(enc[k].at_end, x)) ++escapes;
+    if (!test::reference_in_box(enc[k].at_end, x, pieces)) ++escapes;
   }
   return escapes;
 }
@@ -93,8 +85,8 @@ TEST(DubinsInclusionPropagator, MonteCarloNeverEscapes) {
   for (const Case& cs : cases) {
     for (double th : {0.0, 1.3, 3.1, -2.4}) {
       const StateBox start = box_around(4.0, 5.0, th, 0.25, 0.25, 0.1);
-      for (int r = 0; r < 200; ++r, ++runs) {
-        total += escapes_for(prop, start, {cs.v, cs.u}, cs.step, cs.steps, rng, r % 2 == 0);
+      for (int r = 0; r < 200; ++r, ++runs) {  // 168 on the boundary, 32 inside
+        total += escapes_for(prop, start, {cs.v, cs.u}, cs.step, cs.steps, rng, r);
       }
     }
   }
@@ -108,8 +100,8 @@ TEST(DubinsInclusionPropagator, MonteCarloCatchesAnUnderestimatedDisturbance) {
   std::mt19937_64 rng(3);
   int total = 0;
   for (int r = 0; r < 200; ++r) {
-    total += escapes_for(blind, box_around(4, 5, 0.7, 0.01, 0.01, 0.005), {1.0, 0.5}, 0.25, 4, rng,
-                         true);
+    total +=
+        escapes_for(blind, box_around(4, 5, 0.7, 0.01, 0.01, 0.005), {1.0, 0.5}, 0.25, 4, rng, r);
   }
   EXPECT_GT(total, 0);
 }

@@ -1,15 +1,17 @@
 // Issue 4, "must show": for 20 seeds on the reference scenario every tube is checked with an
 // interval test written here independently of the planner's checker (boxes obstacle-free and in
 // the workspace, ordered, overlapping, start covered, end in goal); and Monte Carlo runs from the
-// certified start boxes under the planner's own controls and random time-varying disturbances
-// (exact Dubins flow, long double) never leave the tube where the planner claims an open-loop
-// guarantee: every edge from its start box, and the chained prefix from the initial box.
+// certified start boxes (their corners and faces as well as inside) under the planner's own
+// controls and random time-varying disturbances (at the bounds, inside, or mixed; exact Dubins
+// flow, long double) never leave the tube where the planner claims an open-loop guarantee: every
+// edge from its start box, and the chained prefix from the initial box.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <random>
 #include <vector>
 
+#include "../box_samples.hpp"
 #include "core/model/dubins_car.hpp"
 #include "core/planning/box_rrt.hpp"
 #include "reference_scenario.hpp"
@@ -50,47 +52,44 @@ int independent_violations(const PlanResult& r, const Scenario& s) {
   return bad;
 }
 
-bool inside(const StateBox& b, const Vec3L& x) {
-  for (int i = 0; i < 3; ++i) {
-    if (!(b(i).lower() <= x(i) && x(i) <= b(i).upper())) return false;
-  }
-  return true;
-}
+// Runs per start box: the 8 corners and a point on each of the 6 faces, then interior points.
+constexpr int kPerFace = 1;
 
 struct MonteCarlo {
   std::mt19937_64 rng;
   double dv, du;
   long long checks = 0, escapes = 0;
+  long pieces = 0;  // flow calls since the run's start state
 
-  double unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
-  double draw(double bound, bool bang) {
-    return bang ? (unit() < 0.5 ? -bound : bound) : bound * (2 * unit() - 1);
-  }
-  Vec3L sample(const StateBox& b) {
-    Vec3L x;
-    for (int i = 0; i < 3; ++i) x(i) = b(i).lower() + unit() * b(i).width();
-    return x;
+  /// Start state of run `run` from b (corners, faces, interior in turn); its disturbance draw.
+  Vec3L sample(const StateBox& b, int run, test::DisturbanceDraw& how) {
+    const test::RunPlan plan = test::run_plan(run, 3, 1, kPerFace);
+    how = test::draw_for_run(plan.pattern);
+    pieces = 0;
+    return test::box_sample<long double>(b, plan.sample, rng, kPerFace);
   }
   // Runs edge e from x (at the edge's start); checks every switching instant and midpoints
   // against the box of the step they fall in. `next_claimed`: the planner claims the end state
   // is also in the following box (the terminal box, or the next edge when it is chained).
-  void run_edge(const PlanEdge& e, const std::vector<TubeBox>& boxes, Vec3L& x, bool bang,
-                bool next_claimed) {
+  void run_edge(const PlanEdge& e, const std::vector<TubeBox>& boxes, Vec3L& x,
+                test::DisturbanceDraw how, bool next_claimed) {
     const int per_step = static_cast<int>(std::lround(e.step_s / kSwitchPeriod));
     for (int k = 0; k < e.box_count; ++k) {
       const StateBox& box = boxes[e.first_box + k].state;
       for (int j = 0; j < per_step; ++j) {
-        const long double v = e.command.v * (1.0L + draw(dv, bang));
-        const long double u = e.command.u + draw(du, bang);
+        const long double v = e.command.v * (1.0L + test::draw_disturbance(dv, how, rng));
+        const long double u = e.command.u + test::draw_disturbance(du, how, rng);
         const Vec3L half = DubinsCar::flow<long double>(x, v, u, kSwitchPeriod / 2.0L);
         x = DubinsCar::flow<long double>(x, v, u, kSwitchPeriod);
+        ++pieces;
         checks += 2;
-        escapes += !inside(box, half) + !inside(box, x);
+        escapes +=
+            !test::reference_in_box(box, half, pieces) + !test::reference_in_box(box, x, pieces);
       }
     }
     if (!next_claimed) return;
     ++checks;
-    escapes += !inside(boxes[e.first_box + e.box_count].state, x);
+    escapes += !test::reference_in_box(boxes[e.first_box + e.box_count].state, x, pieces);
   }
 };
 
@@ -113,15 +112,17 @@ TEST(ReferenceValidation, TwentySeedsProvedAndMonteCarloClean) {
     for (std::size_t i = 0; i < r.edges.size(); ++i) {  // each edge from its start box
       const bool next = i + 1 == r.edges.size() || r.edges[i + 1].chained;
       for (int run = 0; run < 20; ++run) {
-        Vec3L x = mc.sample(r.edges[i].start_box);
-        mc.run_edge(r.edges[i], r.tube.boxes, x, run % 2 == 0, next);
+        test::DisturbanceDraw how;
+        Vec3L x = mc.sample(r.edges[i].start_box, run, how);
+        mc.run_edge(r.edges[i], r.tube.boxes, x, how, next);
       }
     }
     for (int run = 0; run < 20; ++run) {  // chained certificate from the initial box
-      Vec3L x = mc.sample(s.initial);
+      test::DisturbanceDraw how;
+      Vec3L x = mc.sample(s.initial, run, how);
       for (std::size_t i = 0; i < r.edges.size() && r.edges[i].chained; ++i) {
         const bool next = i + 1 == r.edges.size() || r.edges[i + 1].chained;
-        mc.run_edge(r.edges[i], r.tube.boxes, x, run % 2 == 1, next);
+        mc.run_edge(r.edges[i], r.tube.boxes, x, how, next);
       }
     }
   }
@@ -155,7 +156,7 @@ TEST(ReferenceValidation, BoxesContainTheTrackingRegionAroundTheNominal) {
         Vec3L x;
         x << n(0) + rx * unit(rng), n(1) + ry * unit(rng), n(2) + m.theta * unit(rng);
         ++checks;
-        misses += !inside(box, x);
+        misses += !test::reference_in_box(box, x, -1);  // a point, not a flow: exact
       }
     }
   }
@@ -175,9 +176,10 @@ TEST(ReferenceValidation, TaylorModelEnclosureTubesProvedAndMonteCarloClean) {
     EXPECT_EQ(independent_violations(r, s), 0) << "seed " << seed;
     for (std::size_t i = 0; i < r.edges.size(); ++i) {
       const bool next = i + 1 == r.edges.size() || r.edges[i + 1].chained;
-      for (int run = 0; run < 10; ++run) {
-        Vec3L x = mc.sample(r.edges[i].start_box);
-        mc.run_edge(r.edges[i], r.tube.boxes, x, run % 2 == 0, next);
+      for (int run = 0; run < 14; ++run) {  // the boundary samples
+        test::DisturbanceDraw how;
+        Vec3L x = mc.sample(r.edges[i].start_box, run, how);
+        mc.run_edge(r.edges[i], r.tube.boxes, x, how, next);
       }
     }
   }
@@ -203,10 +205,11 @@ TEST(ReferenceValidation, OpenLoopTubesHoldEndToEnd) {
     ++solved;
     EXPECT_EQ(independent_violations(r, s), 0) << "seed " << seed;
     for (int run = 0; run < 50; ++run) {
-      Vec3L x = mc.sample(s.initial);
+      test::DisturbanceDraw how;
+      Vec3L x = mc.sample(s.initial, run, how);
       for (const PlanEdge& e : r.edges) {
         ASSERT_TRUE(e.chained);
-        mc.run_edge(e, r.tube.boxes, x, run % 2 == 0, true);
+        mc.run_edge(e, r.tube.boxes, x, how, true);
       }
     }
   }

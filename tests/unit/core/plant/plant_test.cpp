@@ -45,17 +45,44 @@ TEST(DubinsPlant, ALaterCommandSupersedesTheOneInForce) {
   EXPECT_NEAR(p.state()[0], 0.2 + 0.1, 1e-12);
 }
 
-TEST(DubinsPlant, BangBangDisturbanceStaysAtTheBounds) {
-  DisturbanceSource d({0.02, 0.02}, DisturbanceMode::kBangBang, 3, 0.01);
+TEST(DubinsPlant, BangBangDisturbanceIsAppliedAtTheBounds) {
+  // Straight ahead at 1 m/s: between two observations (the plant reports every grid point and
+  // every switch, so none straddles one) the heading turns at exactly e and the robot covers the
+  // chord of an arc of length (1 + d) dt. Each observed piece must show |e| = du and |d| = dv:
+  // a plant that applied no disturbance, or one inside the bounds, fails here.
+  const double dv = 0.02, du = 0.02, period = 0.01;
+  DisturbanceSource d({dv, du}, DisturbanceMode::kBangBang, 3, period);
   DubinsPlant p(Eigen::Vector3d(0, 0, 0), std::move(d));
   ASSERT_TRUE(p.submit({1.0, 0.0, 0.0, 5.0}));
-  p.advance_to(1.0);
-  // Heading is the integral of e = +-0.02: |theta| <= 0.02 and the distance travelled in
-  // [0.98, 1.02].
-  EXPECT_LE(std::fabs(p.state()[2]), 0.02 + 1e-12);
-  const double dist = p.state().head<2>().norm();
-  EXPECT_GE(dist, 0.98 * std::cos(0.02) - 1e-12);
-  EXPECT_LE(dist, 1.02 + 1e-12);
+  double t_prev = 0.0;
+  Eigen::Vector3d x_prev = p.state();
+  int pieces = 0, turning_left = 0, speeding = 0;
+  p.advance_to(1.0, [&](double t, const Eigen::Vector3d& x) {
+    const double dt = t - t_prev;
+    if (dt > 1e-4) {  // skip slivers at coinciding grid points and switches
+      const double dtheta = x[2] - x_prev[2];
+      const double e = dtheta / dt;
+      const double arc = (x - x_prev).head<2>().norm() / DubinsCar::sinc(dtheta / 2);
+      const double d_applied = arc / dt - 1.0;
+      EXPECT_NEAR(std::fabs(e), du, 1e-9) << "at t = " << t;
+      EXPECT_NEAR(std::fabs(d_applied), dv, 1e-9) << "at t = " << t;
+      ++pieces;
+      turning_left += e > 0;
+      speeding += d_applied > 0;
+    }
+    t_prev = t;
+    x_prev = x;
+  });
+  EXPECT_GE(pieces, 1000);  // the 1 ms grid
+  // Both signs of both, so the disturbance switches (100 redraws of a random corner).
+  EXPECT_GT(turning_left, pieces / 5);
+  EXPECT_LT(turning_left, pieces * 4 / 5);
+  EXPECT_GT(speeding, pieces / 5);
+  EXPECT_LT(speeding, pieces * 4 / 5);
+  // And the end state is not the undisturbed one: |theta| <= 0.02 with theta != 0.
+  EXPECT_LE(std::fabs(p.state()[2]), du * 1.0 + 1e-12);
+  EXPECT_GT((p.state() - DubinsCar::flow<double>(Eigen::Vector3d::Zero(), 1.0, 0.0, 1.0)).norm(),
+            1e-6);
 }
 
 TEST(DisturbanceSource, AdversaryGetsTheCornerItPrefers) {
