@@ -1,5 +1,7 @@
-// vtt_bench_planner: the box-RRT on a scenario over many seeds, with OMPL's (non-validated) RRT
-// on its Dubins state space on the same map in the same run, as the price of validation.
+// vtt_bench_planner: the box-RRT on a scenario over many seeds, with three non-validated OMPL
+// baselines on the same map in the same run (geometric RRT on Dubins curves with fine and with
+// default motion checks, kinodynamic control::RRT on the Dubins ODE), as the price of validation.
+// The problems differ: see kProblemsDiffer.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,24 +17,43 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: vtt_bench_planner [--scenario FILE] [--seeds N] [--first-seed S] [--json]\n"
-    "                         [--no-ompl] [--ompl-timeout S] [--enclosure "
-    "closed_form|taylor_model]\n"
+    "usage: vtt_bench_planner [--scenario FILE] [--seeds N] [--first-seed S] [--repeat R]\n"
+    "                         [--json]"
+    " [--no-ompl] [--ompl-cold] [--ompl-timeout S]\n"
+    "                         [--enclosure closed_form|taylor_model]\n"
     "  Plans the scenario (default: config/scenarios/reference.yaml of the source tree) once per\n"
-    "  seed S..S+N-1 (default 1..20) with the box-RRT and with OMPL's geometric RRT on\n"
-    "  DubinsStateSpace (turning radius v_max/u_max, obstacles grown by 0.1 m, run in a child\n"
-    "  process because libompl's assertions abort now and then). Times are wall-clock\n"
-    "  (steady_clock) of the search alone. --json prints one object per seed:\n"
-    "  {\"seed\", \"status\", \"plan_ms\", \"iterations\", \"boxes\", \"ompl_ms\", ...}.\n"
+    "  seed S..S+N-1 (default 1..20) with the box-RRT and with three OMPL baselines, each run in\n"
+    "  a child process because libompl's assertions abort now and then; obstacles grown by 0.1 m:\n"
+    "    ompl          geometric RRT on DubinsStateSpace (turning radius v_max/u_max), motion\n"
+    "                  checks every 0.02 m\n"
+    "    ompl_default  the same with OMPL's default check resolution (1% of the space extent)\n"
+    "    ompl_control  kinodynamic control::RRT on the Dubins ODE, controls drawn from the\n"
+    "                  bounds, held 1-20 steps of 0.05 s, every step's end state checked\n"
+    "  The problems differ (continuous curves and random controls vs the box-RRT's 10 discrete\n"
+    "  controls on 1 s edges, validated or not): compare the ratios, not one figure. Times are\n"
+    "  wall-clock (steady_clock) of the search alone, each planner warm: the box-RRT after a\n"
+    "  warm-up query in this process, each OMPL child after solving its query once untimed\n"
+    "  (--ompl-cold: time the child's first solve, as this bench did before issue 13).\n"
+    "  --json prints one object per seed:\n"
+    "  {\"seed\", \"status\", \"plan_ms\", \"iterations\", \"boxes\", \"ompl_ms\",\n"
+    "  \"ompl_default_ms\", \"ompl_control_ms\", ...}.\n"
     "  --enclosure overrides the scenario's planner.enclosure (edge enclosure method).\n"
-    "  --repeat R runs each seed R times (both planners) and reports the median time (the\n"
-    "  plans are identical: same seed, same tube), which damps the noise of a loaded machine.\n";
+    "  --repeat R runs each seed R times (every planner) and reports the median time of each\n"
+    "  (the box-RRT's plans are identical: same seed, same tube; an OMPL median is over its\n"
+    "  solved repeats), which damps the noise of a loaded machine.\n";
+
+constexpr const char* kProblemsDiffer =
+    "The problems differ: the box-RRT chains 10 discrete controls on 1 s edges and proves every\n"
+    "box of the tube obstacle-free for every start in its margin box and every time-varying\n"
+    "disturbance; OMPL's geometric RRT connects continuous Dubins curves (any length, turning\n"
+    "radius v_max/u_max) and control::RRT random controls held for random durations, each one\n"
+    "path of points checked at a finite spacing, with no guarantee between the checks.\n";
 
 struct Options {
   std::string scenario = std::string(VTT_SOURCE_DIR) + "/config/scenarios/reference.yaml";
   int seeds = 20;
   std::uint64_t first_seed = 1;
-  bool json = false, ompl = true;
+  bool json = false, ompl = true, ompl_cold = false;
   double ompl_timeout_s = 10;
   std::string enclosure;  // empty: the scenario's
   int repeat = 1;
@@ -43,8 +64,30 @@ struct Row {
   vtt::planning::PlanResult plan;
   double plan_ms = 0;
   double max_w_xy = 0, mean_w_xy = 0, max_w_theta = 0, tube_s = 0;
-  vtt::bench::OmplRun ompl;
+  std::vector<vtt::bench::OmplRun> ompl;  // one per baseline
 };
+
+struct Baseline {
+  const char* key;     // JSON key prefix
+  const char* column;  // table heading
+  const char* label;   // summary
+  vtt::bench::OmplQuery query;
+};
+
+std::vector<Baseline> baselines(const Options& o) {
+  using vtt::bench::OmplPlanner;
+  vtt::bench::OmplQuery fine;
+  fine.timeout_s = o.ompl_timeout_s;
+  fine.warm_up = !o.ompl_cold;
+  vtt::bench::OmplQuery coarse = fine;
+  coarse.resolution_m = std::nan("");  // OMPL's default
+  vtt::bench::OmplQuery control = fine;
+  control.planner = OmplPlanner::kControlRrt;
+  return {
+      {"ompl", "ompl_ms", "OMPL geometric RRT (Dubins curves, checks every 0.02 m)", fine},
+      {"ompl_default", "ompl_d_ms", "OMPL geometric RRT (Dubins curves, default checks)", coarse},
+      {"ompl_control", "ompl_c_ms", "OMPL control::RRT (Dubins ODE, random controls)", control}};
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -69,6 +112,8 @@ Options parse(int argc, char** argv) {
       o.json = true;
     } else if (a == "--no-ompl") {
       o.ompl = false;
+    } else if (a == "--ompl-cold") {
+      o.ompl_cold = true;
     } else if (a == "--enclosure") {
       o.enclosure = value();
       if (o.enclosure != "closed_form" && o.enclosure != "taylor_model") {
@@ -104,19 +149,27 @@ Row run_seed(const vtt::Scenario& base, std::uint64_t seed, const Options& o) {
   s.planner.seed = seed;
   Row r;
   r.seed = seed;
-  std::vector<double> ms, ompl_ms;
+  std::vector<double> ms;
+  const std::vector<Baseline> ompl = o.ompl ? baselines(o) : std::vector<Baseline>{};
+  std::vector<std::vector<double>> ompl_ms(ompl.size());
+  r.ompl.resize(ompl.size());
   for (int k = 0; k < o.repeat; ++k) {
     vtt::planning::BoxRrt planner = vtt::planning::make_box_rrt(s);
     const auto t0 = std::chrono::steady_clock::now();
     r.plan = planner.solve(vtt::planning::make_termination(s.planner));
     ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    if (!o.ompl) continue;
-    r.ompl = vtt::bench::run_ompl_rrt(s, seed, o.ompl_timeout_s);
-    if (r.ompl.status == "solved") ompl_ms.push_back(r.ompl.plan_ms);
+    for (std::size_t b = 0; b < ompl.size(); ++b) {
+      vtt::bench::OmplQuery q = ompl[b].query;
+      q.seed = seed;
+      r.ompl[b] = vtt::bench::run_ompl(s, q);
+      if (r.ompl[b].status == "solved") ompl_ms[b].push_back(r.ompl[b].plan_ms);
+    }
   }
   r.plan_ms = median(ms);
-  if (!ompl_ms.empty()) r.ompl.plan_ms = median(ompl_ms);
+  for (std::size_t b = 0; b < ompl.size(); ++b) {
+    if (!ompl_ms[b].empty()) r.ompl[b].plan_ms = median(ompl_ms[b]);
+  }
   box_stats(r);
   return r;
 }
@@ -128,18 +181,24 @@ std::string json_number(double v) {
   return buf;
 }
 
-void print_json(const Row& r) {
+void print_json(const Row& r, const std::vector<Baseline>& ompl) {
   std::printf(
       "{\"seed\": %llu, \"status\": \"%s\", \"plan_ms\": %s, \"iterations\": %llu, \"boxes\": %zu, "
-      "\"ompl_ms\": %s, \"ompl_status\": \"%s\", \"tree_size\": %zu, \"edges_integrated\": %llu, "
-      "\"tube_s\": %s, \"max_box_width_m\": %s, \"mean_box_width_m\": %s, "
-      "\"max_box_width_rad\": %s}\n",
+      "\"tree_size\": %zu, \"edges_integrated\": %llu, \"tube_s\": %s, \"max_box_width_m\": %s, "
+      "\"mean_box_width_m\": %s, \"max_box_width_rad\": %s",
       static_cast<unsigned long long>(r.seed), std::string(to_string(r.plan.status)).c_str(),
       json_number(r.plan_ms).c_str(), static_cast<unsigned long long>(r.plan.progress.iterations),
-      r.plan.tube.boxes.size(), json_number(r.ompl.plan_ms).c_str(), r.ompl.status.c_str(),
-      r.plan.progress.tree_size, static_cast<unsigned long long>(r.plan.edges_integrated),
-      json_number(r.tube_s).c_str(), json_number(r.max_w_xy).c_str(),
-      json_number(r.mean_w_xy).c_str(), json_number(r.max_w_theta).c_str());
+      r.plan.tube.boxes.size(), r.plan.progress.tree_size,
+      static_cast<unsigned long long>(r.plan.edges_integrated), json_number(r.tube_s).c_str(),
+      json_number(r.max_w_xy).c_str(), json_number(r.mean_w_xy).c_str(),
+      json_number(r.max_w_theta).c_str());
+  for (std::size_t b = 0; b < ompl.size(); ++b) {
+    const char* k = ompl[b].key;
+    std::printf(", \"%s_ms\": %s, \"%s_status\": \"%s\", \"%s_check_m\": %s", k,
+                json_number(r.ompl[b].plan_ms).c_str(), k, r.ompl[b].status.c_str(), k,
+                json_number(r.ompl[b].check_spacing_m).c_str());
+  }
+  std::printf("}\n");
 }
 
 double median(std::vector<double> v) {
@@ -149,9 +208,32 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+void print_ompl_summary(const std::vector<Row>& rows, const Baseline& baseline, std::size_t b,
+                        double box_rrt_median_ms) {
+  std::vector<double> ms;
+  int solved = 0, aborted = 0;
+  double check_m = std::nan("");
+  for (const Row& r : rows) {
+    const vtt::bench::OmplRun& run = r.ompl[b];
+    if (run.status == "solved") {
+      ++solved;
+      ms.push_back(run.plan_ms);
+    }
+    aborted += run.status == "aborted";
+    if (std::isfinite(run.check_spacing_m)) check_m = run.check_spacing_m;
+  }
+  const auto [mn, mx] = std::minmax_element(ms.begin(), ms.end());
+  std::printf(
+      "%s [%s], not validated, motion checks every %.3f m: solved %d, aborted %d, median %.2f ms "
+      "(min %.2f, max %.2f); ratio of medians box-RRT / this = %.2f\n",
+      baseline.label, baseline.key, check_m, solved, aborted, median(ms),
+      ms.empty() ? std::nan("") : *mn, ms.empty() ? std::nan("") : *mx,
+      box_rrt_median_ms / median(ms));
+}
+
 void print_summary(const std::vector<Row>& rows, const Options& o) {
-  std::vector<double> ms, it, boxes, ompl, w, tube;
-  int solved = 0, ompl_solved = 0, ompl_aborted = 0;
+  std::vector<double> ms, it, boxes, w, tube;
+  int solved = 0;
   for (const Row& r : rows) {
     if (r.plan.status == vtt::planning::PlannerStatus::kSolved) {
       ++solved;
@@ -161,9 +243,6 @@ void print_summary(const std::vector<Row>& rows, const Options& o) {
     }
     ms.push_back(r.plan_ms);
     it.push_back(static_cast<double>(r.plan.progress.iterations));
-    if (r.ompl.status == "solved") ompl.push_back(r.ompl.plan_ms);
-    ompl_solved += r.ompl.status == "solved";
-    ompl_aborted += r.ompl.status == "aborted";
   }
   const auto [mn, mx] = std::minmax_element(ms.begin(), ms.end());
   std::printf(
@@ -172,12 +251,32 @@ void print_summary(const std::vector<Row>& rows, const Options& o) {
       "tube duration %.1f s\n",
       o.scenario.c_str(), rows.size(), solved, median(ms), *mn, *mx, median(it), median(boxes),
       median(w), median(tube));
-  if (o.ompl) {
-    std::printf(
-        "OMPL RRT (Dubins, not validated): solved %d, aborted %d, median %.2f ms; "
-        "ratio of medians box-RRT / OMPL = %.2f\n",
-        ompl_solved, ompl_aborted, median(ompl), median(ms) / median(ompl));
+  if (!o.ompl) return;
+  const std::vector<Baseline> ompl = baselines(o);
+  for (std::size_t b = 0; b < ompl.size(); ++b) print_ompl_summary(rows, ompl[b], b, median(ms));
+  std::fputs(kProblemsDiffer, stdout);
+}
+
+// "solved" when every baseline solved, else the statuses in baseline order.
+std::string ompl_statuses(const Row& r) {
+  bool all = true;
+  std::string out;
+  for (const vtt::bench::OmplRun& run : r.ompl) {
+    all = all && run.status == "solved";
+    out += (out.empty() ? "" : "/") + run.status;
   }
+  return all ? "solved" : out;
+}
+
+void print_row(const Row& r) {
+  std::printf("%6llu %-9s %9.2f %6llu %5zu %5zu %8.2f %8.3f",
+              static_cast<unsigned long long>(r.seed),
+              std::string(to_string(r.plan.status)).c_str(), r.plan_ms,
+              static_cast<unsigned long long>(r.plan.progress.iterations),
+              r.plan.progress.tree_size, r.plan.tube.boxes.size(), r.tube_s, r.max_w_xy);
+  for (const vtt::bench::OmplRun& run : r.ompl) std::printf(" %9.2f", run.plan_ms);
+  if (!r.ompl.empty()) std::printf(" %s", ompl_statuses(r).c_str());
+  std::printf("\n");
 }
 
 int run(int argc, char** argv) {
@@ -189,23 +288,20 @@ int run(int argc, char** argv) {
   Options warm_up = o;
   warm_up.ompl = false;
   run_seed(s, o.first_seed + 1000, warm_up);  // warm-up: page faults, caches
+  const std::vector<Baseline> ompl = o.ompl ? baselines(o) : std::vector<Baseline>{};
   std::vector<Row> rows;
   if (!o.json) {
-    std::printf("%6s %-9s %9s %6s %5s %5s %8s %8s %9s %-8s\n", "seed", "status", "plan_ms", "iters",
-                "tree", "boxes", "tube_s", "max_w_m", "ompl_ms", "ompl");
+    std::printf("%6s %-9s %9s %6s %5s %5s %8s %8s", "seed", "status", "plan_ms", "iters", "tree",
+                "boxes", "tube_s", "max_w_m");
+    for (const Baseline& b : ompl) std::printf(" %9s", b.column);
+    std::printf(o.ompl ? " ompl\n" : "\n");
   }
   for (int k = 0; k < o.seeds; ++k) {
     rows.push_back(run_seed(s, o.first_seed + k, o));
-    const Row& r = rows.back();
     if (o.json) {
-      print_json(r);
+      print_json(rows.back(), ompl);
     } else {
-      std::printf("%6llu %-9s %9.2f %6llu %5zu %5zu %8.2f %8.3f %9.2f %-8s\n",
-                  static_cast<unsigned long long>(r.seed),
-                  std::string(to_string(r.plan.status)).c_str(), r.plan_ms,
-                  static_cast<unsigned long long>(r.plan.progress.iterations),
-                  r.plan.progress.tree_size, r.plan.tube.boxes.size(), r.tube_s, r.max_w_xy,
-                  r.ompl.plan_ms, r.ompl.status.c_str());
+      print_row(rows.back());
     }
     std::fflush(stdout);
   }

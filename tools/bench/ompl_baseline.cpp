@@ -2,6 +2,10 @@
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/control/ODESolver.h>
+#include <ompl/control/SimpleSetup.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
@@ -11,15 +15,15 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <limits>
 #include <memory>
+#include <vector>
 
 namespace vtt::bench {
 
 namespace {
 
 namespace ob = ompl::base;
+namespace oc = ompl::control;
 namespace og = ompl::geometric;
 
 double box_distance(double v, const Interval& i) {
@@ -46,23 +50,12 @@ struct ChildReport {
   int code = 0;  // 0 solved, 1 approximate, 2 timeout
   double ms = 0;
   double length = 0;
+  double check_m = 0;
 };
 
-ChildReport plan_in_this_process(const Scenario& s, std::uint64_t seed, double timeout_s,
-                                 double margin, double resolution_m) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(seed);
-  auto space = std::make_shared<ob::DubinsStateSpace>(s.controls.v_max / s.controls.u_max);
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, s.workspace(0).lower());
-  bounds.setHigh(0, s.workspace(0).upper());
-  bounds.setLow(1, s.workspace(1).lower());
-  bounds.setHigh(1, s.workspace(1).upper());
-  space->setBounds(bounds);
-  og::SimpleSetup ss(space);
-  const std::vector<PlanarBox> obstacles = s.obstacles;
-  const PlanarBox ws = s.workspace;
-  ss.setStateValidityChecker([obstacles, ws, margin](const ob::State* st) {
+// A point (x, y) at least `margin` inside the workspace and outside every grown obstacle.
+ob::StateValidityCheckerFn point_checker(const Scenario& s, double margin) {
+  return [obstacles = s.obstacles, ws = s.workspace, margin](const ob::State* st) {
     const auto* p = st->as<ob::SE2StateSpace::StateType>();
     const double x = p->getX(), y = p->getY();
     if (x < ws(0).lower() + margin || x > ws(0).upper() - margin) return false;
@@ -74,15 +67,30 @@ ChildReport plan_in_this_process(const Scenario& s, std::uint64_t seed, double t
       }
     }
     return true;
-  });
-  ss.getSpaceInformation()->setStateValidityCheckingResolution(resolution_m /
-                                                               space->getMaximumExtent());
+  };
+}
+
+void set_workspace_bounds(ob::SE2StateSpace& space, const Scenario& s) {
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, s.workspace(0).lower());
+  bounds.setHigh(0, s.workspace(0).upper());
+  bounds.setLow(1, s.workspace(1).lower());
+  bounds.setHigh(1, s.workspace(1).upper());
+  space.setBounds(bounds);
+}
+
+template <class Setup>
+void set_query(Setup& ss, const ob::StateSpacePtr& space, const Scenario& s, double margin) {
+  ss.setStateValidityChecker(point_checker(s, margin));
   ob::ScopedState<ob::SE2StateSpace> start(space);
   start->setXY(s.initial(0).mid(), s.initial(1).mid());
   start->setYaw(s.initial(2).mid());
   ss.setStartState(start);
   ss.setGoal(std::make_shared<GoalBox>(ss.getSpaceInformation(), PlanarBox(s.goal.head<2>())));
-  ss.setPlanner(std::make_shared<og::RRT>(ss.getSpaceInformation()));
+}
+
+template <class Setup>
+ChildReport solve_timed(Setup& ss, double timeout_s) {
   ss.setup();
   const auto t0 = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = ss.solve(timeout_s);
@@ -91,17 +99,82 @@ ChildReport plan_in_this_process(const Scenario& s, std::uint64_t seed, double t
   r.code = status == ob::PlannerStatus::EXACT_SOLUTION         ? 0
            : status == ob::PlannerStatus::APPROXIMATE_SOLUTION ? 1
                                                                : 2;
+  return r;
+}
+
+ChildReport plan_geometric(const Scenario& s, const OmplQuery& q) {
+  auto space = std::make_shared<ob::DubinsStateSpace>(s.controls.v_max / s.controls.u_max);
+  set_workspace_bounds(*space, s);
+  og::SimpleSetup ss(space);
+  set_query(ss, space, s, q.obstacle_margin_m);
+  const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
+  if (!std::isnan(q.resolution_m)) {
+    si->setStateValidityCheckingResolution(q.resolution_m / space->getMaximumExtent());
+  }
+  ss.setPlanner(std::make_shared<og::RRT>(si));
+  ChildReport r = solve_timed(ss, q.timeout_s);
+  r.check_m = si->getStateValidityCheckingResolution() * space->getMaximumExtent();
   if (ss.haveSolutionPath()) r.length = ss.getSolutionPath().length();
   return r;
 }
 
+void dubins_ode(const oc::ODESolver::StateType& q, const oc::Control* c,
+                oc::ODESolver::StateType& qdot) {
+  const double* u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+  qdot.assign(q.size(), 0.0);
+  qdot[0] = u[0] * std::cos(q[2]);
+  qdot[1] = u[0] * std::sin(q[2]);
+  qdot[2] = u[1];
+}
+
+ChildReport plan_control(const Scenario& s, const OmplQuery& q) {
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  set_workspace_bounds(*space, s);
+  auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  ob::RealVectorBounds cb(2);
+  cb.setLow(0, s.controls.v_min);
+  cb.setHigh(0, s.controls.v_max);
+  cb.setLow(1, s.controls.u_min);
+  cb.setHigh(1, s.controls.u_max);
+  controls->setBounds(cb);
+  oc::SimpleSetup ss(controls);
+  set_query(ss, space, s, q.obstacle_margin_m);
+  const oc::SpaceInformationPtr& si = ss.getSpaceInformation();
+  auto solver = std::make_shared<oc::ODEBasicSolver<>>(si, &dubins_ode);
+  // The yaw must stay normalised, or SO2StateSpace::distance asserts (ompl-facts).
+  ss.setStatePropagator(oc::ODESolver::getStatePropagator(
+      solver, [](const ob::State*, const oc::Control*, double, ob::State* result) {
+        ob::SO2StateSpace so2;
+        so2.enforceBounds(
+            result->as<ob::SE2StateSpace::StateType>()->as<ob::SO2StateSpace::StateType>(1));
+      }));
+  si->setPropagationStepSize(q.propagation_step_s);
+  si->setMinMaxControlDuration(q.min_control_steps, q.max_control_steps);
+  ss.setPlanner(std::make_shared<oc::RRT>(si));
+  ChildReport r = solve_timed(ss, q.timeout_s);
+  r.check_m = q.propagation_step_s * s.controls.v_max;
+  if (ss.haveSolutionPath()) r.length = ss.getSolutionPath().asGeometric().length();
+  return r;
+}
+
+ChildReport plan_in_this_process(const Scenario& s, const OmplQuery& q) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(q.seed);
+  const auto plan = [&] {
+    return q.planner == OmplPlanner::kControlRrt ? plan_control(s, q) : plan_geometric(s, q);
+  };
+  // The box-RRT is timed warm (its process ran a warm-up query); a fresh child is not. The
+  // warm-up solves the same query first; the timed run's RNGs then draw the next seeds of the
+  // same seeded sequence, so it stays reproducible.
+  if (q.warm_up) plan();
+  return plan();
+}
+
 }  // namespace
 
-OmplRun run_ompl_rrt(const Scenario& scenario, std::uint64_t seed, double timeout_s,
-                     double obstacle_margin_m, double resolution_m) {
+OmplRun run_ompl(const Scenario& scenario, const OmplQuery& query) {
   int fds[2];
   OmplRun run;
-  run.plan_ms = std::numeric_limits<double>::quiet_NaN();
   if (pipe(fds) != 0) {
     run.status = "pipe_failed";
     return run;
@@ -109,8 +182,7 @@ OmplRun run_ompl_rrt(const Scenario& scenario, std::uint64_t seed, double timeou
   const pid_t pid = fork();
   if (pid == 0) {  // child: plan, report through the pipe, leave without running destructors
     close(fds[0]);
-    const ChildReport r =
-        plan_in_this_process(scenario, seed, timeout_s, obstacle_margin_m, resolution_m);
+    const ChildReport r = plan_in_this_process(scenario, query);
     const ssize_t written = write(fds[1], &r, sizeof r);
     _exit(written == static_cast<ssize_t>(sizeof r) ? 0 : 3);
   }
@@ -128,6 +200,7 @@ OmplRun run_ompl_rrt(const Scenario& scenario, std::uint64_t seed, double timeou
   run.status = kNames[r.code];
   run.plan_ms = r.ms;
   run.path_length_m = r.length;
+  run.check_spacing_m = r.check_m;
   return run;
 }
 
