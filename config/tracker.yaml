@@ -36,3 +36,7 @@
     taylor_order: 5
     tm_order: 2
     containment: pose          # pose: (x, y, theta) in the tube; position: (x, y) only
+    # After a (re)start the plant may still run an earlier tracker's command, unknown to this one:
+    # for this long after the first pose, any command the plant accepts is assumed possible in
+    # the prefix and the monitor. At least the plant's max_command_lead_s + max_command_horizon_s.
+    restart_unknown_command_s: 1.0

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/interval/box.hpp"
+#include "core/interval/duration.hpp"
 #include "core/tracking/tube_cover.hpp"
 #include "plant/ros_time.hpp"
 
@@ -28,8 +29,6 @@ StateBox state_box(const msg::StateBox& b) {
       Interval(b.theta.lower, b.theta.upper);
   return s;
 }
-
-double ns_to_s(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 }  // namespace
 
@@ -192,7 +191,7 @@ bool TubeCheck::piece(StateBox& box, const tracking::Segment& s, const char* wha
                       std::string& problem) {
   // Each piece is integrated from time 0: the system is autonomous, and the command's own piece
   // then runs on exactly the tracker's step grid (its enclosure times are relative to start).
-  validator_.check(box, 0.0, s, window_, scratch_);
+  validator_.check(box, s, window_, scratch_);
   if (scratch_.ok) {
     box = scratch_.end;
     return true;
@@ -200,8 +199,8 @@ bool TubeCheck::piece(StateBox& box, const tracking::Segment& s, const char* wha
   std::ostringstream os;
   os.precision(6);
   os << what << " (v " << s.v.lower() << " m/s, u " << s.u.lower() << " rad/s"
-     << (s.braked ? ", braked" : "") << ", " << s.duration_s << " s) from " << box_text(box) << ": "
-     << scratch_.reason;
+     << (s.braked ? ", braked" : "") << ", " << s.duration.upper() << " s) from " << box_text(box)
+     << ": " << scratch_.reason;
   if (!scratch_.steps.empty()) {
     os << " (" << box_text(scratch_.steps.back().box) << " not inside " << window_text() << ")";
   }
@@ -213,9 +212,7 @@ TubeProblem TubeCheck::simulate(const msg::Command& c, const OwnMotion& own) {
   const std::int64_t start = to_ns(c.start);
   StateBox box = *own.pose;
   std::string problem;
-  auto braked = [](std::int64_t ns) {
-    return tracking::Segment{Interval(0.0), Interval(0.0), ns_to_s(ns), true};
-  };
+  auto braked = [](std::int64_t ns) { return tracking::Segment::brake(seconds_of_ns(ns)); };
   // From the pose to the command's start under what the plant has scheduled: each control is in
   // force from its start until its end or the next one's start; braked in the gaps. Controls
   // starting at or after the command's start are superseded by it.
@@ -229,14 +226,16 @@ TubeProblem TubeCheck::simulate(const msg::Command& c, const OwnMotion& own) {
     if (from > t && !piece(box, braked(from - t), "braked before a scheduled command", problem)) {
       return problem;
     }
-    const tracking::Segment seg{Interval(s[i].v), Interval(s[i].u), ns_to_s(to - from), false};
+    const auto seg =
+        tracking::Segment::command(Interval(s[i].v), Interval(s[i].u), seconds_of_ns(to - from));
     if (!piece(box, seg, "a scheduled command", problem)) return problem;
     t = to;
   }
   if (t < start && !piece(box, braked(start - t), "braked until the start", problem)) {
     return problem;
   }
-  const tracking::Segment command{Interval(c.v), Interval(c.u), ns_to_s(to_ns(c.horizon)), false};
+  const auto command =
+      tracking::Segment::command(Interval(c.v), Interval(c.u), seconds_of_ns(to_ns(c.horizon)));
   if (!piece(box, command, "the command", problem)) return problem;
   return std::nullopt;
 }

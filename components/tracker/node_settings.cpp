@@ -93,6 +93,11 @@ void read_tracker(const config::ParameterSet& p, tracking::TrackerSettings& t) {
   }
   // The process cannot know whether the plant refused a command (late arrival): always.
   t.uncertain_prefix = true;
+  // After a restart the plant may still run the earlier instance's last command.
+  t.unknown_command_s =
+      p.has("restart_unknown_command_s")
+          ? p.required_in_range<double>("restart_unknown_command_s", 0.0, kMaxValue)
+          : 1.0;
 }
 
 }  // namespace
@@ -120,7 +125,8 @@ NodeSettings node_settings_from(const config::ParameterSet& p) {
                  "integration_step_s",
                  "taylor_order",
                  "tm_order",
-                 "containment"});
+                 "containment",
+                 "restart_unknown_command_s"});
   NodeSettings s;
   s.scenario_file = path_parameter(p, "scenario_file");
   s.qos_file = path_parameter(p, "qos_file");
@@ -171,6 +177,9 @@ std::string tracker_parameters_help() {
   integration_step_s     validated integration step (0.02)
   taylor_order, tm_order orders of the validated integrator (5, 2)
   containment            pose (x, y, theta in the tube) or position (x, y only) (pose)
+  restart_unknown_command_s  for this long after its first pose the tracker assumes that any
+                         command the plant accepts may be in force (an earlier instance's); must
+                         cover the plant's max_command_lead_s + max_command_horizon_s (1.0)
 Relative paths in a parameter file are relative to that file's folder.
 )";
 }

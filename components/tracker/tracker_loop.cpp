@@ -22,9 +22,8 @@ NodeSettings with_scenario(NodeSettings s, const Scenario& scenario) {
 
 }  // namespace
 
-TrackerLoop::TrackerLoop(const NodeSettings& settings, const Scenario& scenario,
-                         std::int64_t epoch_ns)
-    : settings_(with_scenario(settings, scenario)), epoch_ns_(epoch_ns) {
+TrackerLoop::TrackerLoop(const NodeSettings& settings, const Scenario& scenario)
+    : settings_(with_scenario(settings, scenario)) {
   tracking::check_tracker_settings(settings_.tracker);
 }
 
@@ -139,7 +138,7 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
   }
   if (!located_) locate_first_pose(pose, out);
   const auto c0 = std::chrono::steady_clock::now();
-  tracking::CycleReport r = tracker_->cycle(pose, seconds(t_p), seconds(t_s));
+  tracking::CycleReport r = tracker_->cycle(pose, t_p, t_s);
   counters_.last_cycle_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count();
   state_ = tracking::to_string(r.status);
@@ -195,9 +194,15 @@ msg::DiagnosticArray TrackerLoop::status(const std::string& node_name,
       add(std::string(k::kByLevelPrefix) + std::to_string(l),
           std::to_string(c.commands_by_level[static_cast<std::size_t>(l)]));
     }
+    add(std::string(k::kModelViolations), std::to_string(c.model_violations));
+    add(std::string(k::kMonitorRestarts), std::to_string(c.monitor_restarts));
     troubled = troubled || tracker_->halted();
   }
-  s.level = troubled ? msg::DiagnosticStatus::kWarn : msg::DiagnosticStatus::kOk;
+  add(std::string(k::kHalted), tracker_ && tracker_->halted() ? "true" : "false");
+  // A violated assumption is an error: the proof no longer holds and the robot was stopped.
+  s.level = tracker_ && tracker_->halted() ? msg::DiagnosticStatus::kError
+            : troubled                     ? msg::DiagnosticStatus::kWarn
+                                           : msg::DiagnosticStatus::kOk;
   msg::DiagnosticArray a;
   a.header.stamp = plant_node::time_from_ns(stamp_ns);
   a.status.push_back(std::move(s));

@@ -50,9 +50,9 @@ struct LoopCounters {
 
 class TrackerLoop {
  public:
-  /// scenario: control and disturbance bounds (applied to settings.tracker). epoch_ns: the time
-  /// origin of the core tracker's seconds.
-  TrackerLoop(const NodeSettings& settings, const Scenario& scenario, std::int64_t epoch_ns);
+  /// scenario: control and disturbance bounds (applied to settings.tracker). Times are ROS time
+  /// in nanoseconds throughout (the core tracker's clock too).
+  TrackerLoop(const NodeSettings& settings, const Scenario& scenario);
 
   /// A tube sample; returns a log line (accepted, ignored as the same plan, or refused: why).
   std::string on_tube(const msg::Tube& tube);
@@ -80,14 +80,12 @@ class TrackerLoop {
   const tracking::Tracker* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
 
  private:
-  double seconds(std::int64_t ns) const { return static_cast<double>(ns - epoch_ns_) * 1e-9; }
   /// Before the first cycle of a tracker: finds the robot's box in the whole tube.
   void locate_first_pose(const StateBox& pose, TickOutput& out);
   /// The once-per-silence warning of a missed pose deadline.
   void warn_deadline_missed(TickOutput& out);
 
   NodeSettings settings_;
-  std::int64_t epoch_ns_;
   std::optional<tracking::Tracker> tracker_;
   std::uint64_t plan_id_ = 0;
   StateBox goal_;

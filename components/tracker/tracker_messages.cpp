@@ -78,7 +78,7 @@ msg::Command command_message(const tracking::TrackerCommand& c, std::int64_t sta
   m.v = c.v;
   m.u = c.u;
   m.start = plant_node::time_from_ns(start_ns);
-  m.horizon = plant_node::duration_from_ns(plant_node::seconds_to_ns(c.horizon_s));
+  m.horizon = plant_node::duration_from_ns(c.horizon_ns);  // validated up to at least this
   m.target_box = static_cast<std::uint32_t>(c.target_box);
   m.enclosure.reserve(c.enclosure.size());
   for (const tracking::TimedStateBox& s : c.enclosure) {

@@ -26,7 +26,7 @@ TrackerNode::TrackerNode(const dds::ParticipantOptions& participant,
                          const Scenario& scenario)
     : settings_(settings),
       node_name_(identity.fully_qualified_name()),
-      loop_(settings, scenario, plant_node::wall_clock_ns()),
+      loop_(settings, scenario),
       intake_(settings.frame_id, scenario),
       qos_(dds::load_qos_profiles(settings.qos_file)),
       participant_(participant),

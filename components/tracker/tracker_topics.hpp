@@ -34,6 +34,11 @@ inline constexpr std::string_view kTubesRefused = "tubes_refused";
 inline constexpr std::string_view kLastRefusal = "last_tube_refusal";
 inline constexpr std::string_view kArrived = "arrived";  ///< "true" / "false"
 inline constexpr std::string_view kLastCycleUs = "last_cycle_us";
+/// Poses that contradicted the monitor's validated estimate: the declared disturbance or sensor
+/// bounds do not hold; the tracker then stops the robot and halts ("halted": "true").
+inline constexpr std::string_view kModelViolations = "model_violations";
+inline constexpr std::string_view kMonitorRestarts = "monitor_restarts";
+inline constexpr std::string_view kHalted = "halted";  ///< "true" / "false"
 }  // namespace status_key
 
 }  // namespace vtt::tracker_node

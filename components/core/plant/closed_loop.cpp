@@ -6,6 +6,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "core/interval/duration.hpp"
 #include "core/plant/dubins_plant.hpp"
 
 namespace vtt::plant {
@@ -104,15 +105,19 @@ ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube
     if (m < 0.0) ++r.exits;
   };
   observe(0.0, x0);
-  const double period = ts.control_period_s;
-  double stop_until = -1.0;  // once arrived: run until the final stop has expired
+  // One clock: integer nanoseconds. The pose at step k is stamped k * period_ns and the plant is
+  // advanced to exactly that instant (the same double), so the tracker's durations are the
+  // plant's.
+  const std::int64_t period_ns = std::llround(ts.control_period_s * 1e9);
+  std::int64_t stop_until_ns = -1;  // once arrived: run until the final stop has expired
   for (std::int64_t k = 0;; ++k) {
-    const double t = static_cast<double>(k) * period;
-    if (t > cs.max_time_s || (stop_until >= 0.0 && t >= stop_until)) break;
+    const std::int64_t t_ns = k * period_ns;
+    const double t = approx_seconds(t_ns);
+    if (t > cs.max_time_s || (stop_until_ns >= 0 && t_ns >= stop_until_ns)) break;
     const StateBox pose = sensor.measure(plant.state());
     const double cpu_begin = cs.time_cycles ? thread_cpu_us() : 0.0;
     const auto t_begin = std::chrono::steady_clock::now();
-    const tracking::CycleReport rep = tracker.cycle(pose, t, t + period);
+    const tracking::CycleReport rep = tracker.cycle(pose, t_ns, t_ns + period_ns);
     if (cs.time_cycles) {
       const std::chrono::duration<double, std::micro> us =
           std::chrono::steady_clock::now() - t_begin;
@@ -121,13 +126,15 @@ ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube
     }
     if (rep.command) {
       const tracking::TrackerCommand& c = *rep.command;
-      if (!plant.submit({c.v, c.u, c.start_s, c.horizon_s})) ++r.rejected_commands;
+      if (!plant.submit({c.v, c.u, approx_seconds(c.start_ns), approx_seconds(c.horizon_ns)})) {
+        ++r.rejected_commands;
+      }
       if (rep.status == tracking::CycleStatus::kArrived) {
-        r.arrival_time_s = c.start_s;
-        stop_until = c.start_s + c.horizon_s + period;
+        r.arrival_time_s = approx_seconds(c.start_ns);
+        stop_until_ns = c.start_ns + c.horizon_ns + period_ns;
       }
     }
-    plant.advance_to(t + period, observe, cs.grid_s);
+    plant.advance_to(approx_seconds(t_ns + period_ns), observe, cs.grid_s);
   }
   r.arrived = tracker.arrived();
   r.final_state = plant.state();

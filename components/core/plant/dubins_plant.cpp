@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/model/dubins_car.hpp"
+#include "core/model/stop_model.hpp"
 
 namespace vtt::plant {
 
@@ -87,9 +88,10 @@ void DubinsPlant::advance_to(double t_s, const Observer& observer, double grid_s
     const double t0 = time_;
     double v = 0.0;
     double u = 0.0;
-    if (i >= 0) {  // braked otherwise: the pose is held exactly
-      v = schedule_[static_cast<std::size_t>(i)].v * (1.0 + current_.d);
-      u = schedule_[static_cast<std::size_t>(i)].u + current_.e;
+    const PlantCommand* c = i >= 0 ? &schedule_[static_cast<std::size_t>(i)] : nullptr;
+    if (c != nullptr && !is_stop_command(c->v, c->u)) {  // braked otherwise: the pose is held
+      v = c->v * (1.0 + current_.d);
+      u = c->u + current_.e;
     }
     if (observer) {
       for (double g = std::floor(t0 / grid_s + 1.0) * grid_s; g < seg_end; g += grid_s) {

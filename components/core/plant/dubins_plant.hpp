@@ -7,10 +7,12 @@
 /// - a command (v, u, start, horizon) is in force on [start, start + horizon) unless a later
 ///   command starts earlier; a command whose start is already past when it is submitted is
 ///   rejected (applying it late would run a different control sequence from the one validated);
-/// - when no command is in force the car is braked: it holds its pose exactly, forever
-///   (no disturbance acts on a braked car). This is what makes validating a command up to its
-///   horizon end sufficient: after that the robot does not move.
-/// - while a command is in force the applied controls are v (1 + d), u + e with the
+/// - when no command is in force, or a stop command (v = u = 0) is, or after brake(), the car is
+///   braked: it holds its pose exactly (no disturbance acts on a braked car; core/model/
+///   stop_model.hpp, the contract the tracker's proof and the plant's re-check use too). This is
+///   what makes validating a command up to its horizon end sufficient: after that the robot does
+///   not move.
+/// - while any other command is in force the applied controls are v (1 + d), u + e with the
 ///   DisturbanceSource's (d, e), redrawn every switching period.
 #include <Eigen/Core>
 #include <functional>
@@ -41,6 +43,10 @@ class DubinsPlant {
   /// Schedules a command; false (and ignored) if its start is before the plant's time, or it is
   /// not finite, or horizon <= 0. Supersedes scheduled commands that start at or after it.
   bool submit(const PlantCommand& command);
+
+  /// Brakes now: every command in force or scheduled is dropped, the car holds its pose from
+  /// time() on until a command submitted later starts.
+  void brake() noexcept { schedule_.clear(); }
 
   /// Integrates the true state up to t_s >= time(). If `observer` is set it is called at every
   /// multiple of grid_s > 0 inside the interval and at every control/disturbance switch, so a

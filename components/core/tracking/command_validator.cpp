@@ -1,5 +1,6 @@
 #include "core/tracking/command_validator.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -50,17 +51,49 @@ IntegratorSettings ValidatorSettings::default_integrator_settings() {
 }
 
 CommandValidator::CommandValidator(const ValidatorSettings& settings)
-    : settings_(checked(settings)), integrator_(car_, settings.integrator), x0_(3) {}
+    : settings_(checked(settings)),
+      integrator_(car_, settings.integrator),
+      x0_(3),
+      p_(DubinsCar::kParamDim) {}
 
-void CommandValidator::check(const StateBox& start, double t0_s, const Segment& segment,
+bool CommandValidator::integrate(const StateBox& start, const Segment& segment) {
+  x0_ << start(0), start(1), start(2);
+  p_ = DubinsCar::parameter_box(segment.v, segment.u, settings_.speed_disturbance,
+                                settings_.turn_disturbance);
+  integrator_.integrate(x0_, p_, 0.0, segment.duration.upper(), scratch_);
+  return scratch_.ok();
+}
+
+StateBox CommandValidator::end_box(const Segment& segment) const {
+  const StateBox at_upper = to_state(scratch_.final_box());
+  const double lo = segment.duration.lower();
+  const IntegrationStep& last = scratch_.steps.back();
+  if (lo == segment.duration.upper() || !(last.time.lower() <= lo)) return at_upper;
+  // The duration is only known to lie in [lo, hi]: x(d) = x(hi) - integral_d^hi f, and the last
+  // whole-step box holds x over [d, hi], so x(d) is in x(hi) - [0, hi - lo] f(that box), and in
+  // that box itself.
+  const StateBox over = to_state(last.over_step);
+  std::array<Interval, 3> f{};
+  car_.rhs_impl<Interval>(std::span<const Interval>(over.data(), 3),
+                          std::span<const Interval>(p_.data(), DubinsCar::kParamDim),
+                          std::span<Interval>(f));
+  const Interval back =
+      Interval(0.0) - (Interval(segment.duration.upper()) - Interval(lo)) * Interval(0.0, 1.0);
+  StateBox end;
+  for (int i = 0; i < 3; ++i) {
+    end(i) = intersect(at_upper(i) + back * f[static_cast<std::size_t>(i)], over(i));
+  }
+  return end;
+}
+
+void CommandValidator::check(const StateBox& start, const Segment& segment,
                              std::span<const TubeBox> window, SegmentCheck& out) {
   out.ok = false;
   out.steps.clear();
   out.reason.clear();
-  const double t1 = t0_s + segment.duration_s;
-  if (segment.braked || segment.duration_s == 0.0) {
+  if (segment.braked || segment.duration.upper() == 0.0) {
     // A braked car holds its pose exactly: the start box is the enclosure over the segment.
-    out.steps.push_back({Interval(t0_s, t1), start});
+    out.steps.push_back({Interval(0.0, segment.duration.upper()), start});
     out.end = start;
     if (!covered_by(start, window, settings_.cover)) {
       out.reason = "braked pose not inside the tube";
@@ -69,11 +102,7 @@ void CommandValidator::check(const StateBox& start, double t0_s, const Segment& 
     out.ok = true;
     return;
   }
-  x0_ << start(0), start(1), start(2);
-  const IVector p = DubinsCar::parameter_box(segment.v, segment.u, settings_.speed_disturbance,
-                                             settings_.turn_disturbance);
-  integrator_.integrate(x0_, p, t0_s, t1, scratch_);
-  if (!scratch_.ok()) {
+  if (!integrate(start, segment)) {
     out.reason = std::string("integration failed: ") + scratch_.failure;
     return;
   }
@@ -87,8 +116,18 @@ void CommandValidator::check(const StateBox& start, double t0_s, const Segment& 
       return;
     }
   }
-  out.end = to_state(scratch_.final_box());
+  out.end = end_box(segment);
   out.ok = true;
+}
+
+bool CommandValidator::enclose(const StateBox& start, const Segment& segment, StateBox& end) {
+  if (segment.braked || segment.duration.upper() == 0.0) {
+    end = start;
+    return true;
+  }
+  if (!integrate(start, segment)) return false;
+  end = end_box(segment);
+  return true;
 }
 
 }  // namespace vtt::tracking

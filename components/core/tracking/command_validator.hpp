@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/model/dubins_car.hpp"
+#include "core/model/stop_model.hpp"
 #include "core/ode/validated_integrator.hpp"
 #include "core/tracking/tube_cover.hpp"
 
@@ -25,11 +26,24 @@ struct TimedStateBox {
 
 /// One constant-control piece. Commands may be intervals (a command whose value is uncertain to
 /// the tracker, e.g. which of two commands is in force); a braked piece holds the pose exactly.
+/// Its duration is an enclosure (seconds_of_ns of exact nanoseconds, core/interval/duration.hpp):
+/// the checked steps cover up to its upper end, the end enclosure holds the state at every
+/// duration in it.
 struct Segment {
-  Interval v;               ///< commanded speed [m/s]
-  Interval u;               ///< commanded turn rate [rad/s]
-  double duration_s = 0.0;  ///< >= 0
-  bool braked = false;      ///< no command in force: the plant holds its pose (dubins_plant.hpp)
+  Interval v;                         ///< commanded speed [m/s]
+  Interval u;                         ///< commanded turn rate [rad/s]
+  Interval duration = Interval(0.0);  ///< [s], >= 0
+  bool braked = false;                ///< the plant holds its pose (core/model/stop_model.hpp)
+
+  /// The piece under the command(s) (v, u): braked exactly when every one of them is the stop
+  /// command, as the plant does (stop_model.hpp).
+  static Segment command(const Interval& v, const Interval& u, const Interval& duration) {
+    return {v, u, duration, holds_pose(v, u)};
+  }
+  /// No command in force: braked.
+  static Segment brake(const Interval& duration) {
+    return {Interval(0.0), Interval(0.0), duration, true};
+  }
 };
 
 struct ValidatorSettings {
@@ -58,19 +72,30 @@ class CommandValidator {
   /// Throws std::invalid_argument for negative bounds or bad integrator settings.
   explicit CommandValidator(const ValidatorSettings& settings);
 
-  /// Integrates from `start` at time t0_s under `segment` and checks every step against the
-  /// tube boxes of `window`. `out` is overwritten (its storage reused).
-  void check(const StateBox& start, double t0_s, const Segment& segment,
-             std::span<const TubeBox> window, SegmentCheck& out);
+  /// Integrates from `start` under `segment` and checks every step against the tube boxes of
+  /// `window`; step times are relative to the segment's start. `out` is overwritten (its storage
+  /// reused).
+  void check(const StateBox& start, const Segment& segment, std::span<const TubeBox> window,
+             SegmentCheck& out);
+
+  /// The enclosure at the end of `segment` from `start`, without any tube check (the tracker's
+  /// model monitor). False if the integration fails (`end` is then unspecified).
+  bool enclose(const StateBox& start, const Segment& segment, StateBox& end);
 
   const ValidatorSettings& settings() const noexcept { return settings_; }
 
  private:
+  /// Validated integration of a moving segment into scratch_; false if it failed.
+  bool integrate(const StateBox& start, const Segment& segment);
+  /// The enclosure at every duration in segment.duration after integrate() succeeded.
+  StateBox end_box(const Segment& segment) const;
+
   ValidatorSettings settings_;
   DubinsCar car_;
   ValidatedIntegrator integrator_;
   IntegrationResult scratch_;
   IVector x0_;
+  IVector p_;
 };
 
 }  // namespace vtt::tracking

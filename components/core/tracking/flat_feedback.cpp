@@ -56,8 +56,8 @@ Control FlatFeedback::control(const FlatState& x, const FlatReference& r,
   // never leaves [min_speed, max_speed], so the law resumes at once after saturation).
   const double v_state = std::max(x.v, settings_.min_speed);
   out.v = std::clamp(v_state + dv * period_s, settings_.min_speed, settings_.max_speed);
-  out.u = std::clamp(lateral / std::max(out.v, settings_.min_speed), -settings_.max_turn_rate,
-                     settings_.max_turn_rate);
+  // u = (omega . e_perp) / v with v the compensator state (design.md), not the integrated speed.
+  out.u = std::clamp(lateral / v_state, -settings_.max_turn_rate, settings_.max_turn_rate);
   return out;
 }
 

@@ -18,6 +18,9 @@ void apply_scenario(const Scenario& scenario, TrackerSettings& settings) {
   settings.feedback.min_speed = c.v_min;
   settings.feedback.max_speed = c.v_max;
   settings.feedback.max_turn_rate = std::min(-c.u_min, c.u_max);
+  // Any command the plant accepts (the stop, or v in [v_min, v_max]) may be an unknown one.
+  settings.unknown_speed = Interval(0.0, c.v_max);
+  settings.unknown_turn_rate = Interval(c.u_min, c.u_max);
   settings.validator.speed_disturbance = scenario.disturbance.dv;
   settings.validator.turn_disturbance = scenario.disturbance.du;
 }

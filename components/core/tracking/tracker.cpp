@@ -5,13 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/interval/duration.hpp"
+
 namespace vtt::tracking {
 
 namespace {
-
-// Commands remembered: enough that every command whose window can still be open is known
-// (horizon / period + 2 with the defaults: 0.1 s / 0.02 s + 2 = 7).
-constexpr std::size_t kSentHistory = 8;
 
 Tube checked_tube(Tube tube) {
   if (tube.boxes.empty()) throw std::invalid_argument("tracker: the tube has no boxes");
@@ -66,54 +64,63 @@ Tracker::Tracker(const TrackerSettings& settings, Tube tube, const StateBox& goa
       feedback_(settings_.feedback),
       planner_(settings_.reference, settings_.feedback),
       locator_(settings_.locator),
-      validator_(settings_.validator) {}
+      validator_(settings_.validator),
+      horizon_ns_(ns_floor(settings_.horizon_s)),
+      stop_ns_(ns_floor(settings_.stop_horizon_s)) {
+  for (double h : settings_.shorter_horizons_s) shorter_ns_.push_back(ns_floor(h));
+}
 
-const Tracker::Sent* Tracker::in_force(double t, bool left_limit) const {
+double Tracker::spline_time(std::int64_t t_ns) const noexcept {
+  return approx_seconds(t_ns - origin_ns_);
+}
+
+const Tracker::Sent* Tracker::in_force(std::int64_t t, bool left_limit) const {
   // The latest command started at t (strictly before t for the left limit) and not yet expired.
   for (auto it = sent_.rbegin(); it != sent_.rend(); ++it) {
-    const bool started = left_limit ? it->start_s < t : it->start_s <= t;
+    const bool started = left_limit ? it->start_ns < t : it->start_ns <= t;
     if (!started) continue;
-    const bool alive =
-        left_limit ? t <= it->start_s + it->horizon_s : t < it->start_s + it->horizon_s;
+    const bool alive = left_limit ? t <= it->end_ns : t < it->end_ns;
     return alive ? &*it : nullptr;
   }
   return nullptr;
 }
 
-void Tracker::build_prefix(double t_p, double t_s) {
+void Tracker::build_prefix(std::int64_t t_p, std::int64_t t_s) {
   prefix_.clear();
   if (settings_.uncertain_prefix) {
     // Any command whose window meets [t_p, t_s] may be the one applied (a later one may have been
     // refused by the plant), or none (braked): one segment with the hull of their controls and 0.
     Interval v(0.0), u(0.0);
     for (const Sent& c : sent_) {
-      if (c.start_s < t_s && c.start_s + c.horizon_s > t_p) {
+      if (c.start_ns < t_s && c.end_ns > t_p) {
         v = hull(v, Interval(c.v));
         u = hull(u, Interval(c.u));
       }
     }
-    const bool braked = v == Interval(0.0) && u == Interval(0.0);
-    if (t_s > t_p) prefix_.push_back(Segment{v, u, t_s - t_p, braked});
+    if (unknown_until_ns_ && t_p < *unknown_until_ns_) {
+      v = hull(v, settings_.unknown_speed);
+      u = hull(u, settings_.unknown_turn_rate);
+    }
+    if (t_s > t_p) prefix_.push_back(Segment::command(v, u, seconds_of_ns(t_s - t_p)));
     return;
   }
   // Cut [t_p, t_s] at every start and expiry of the commands sent; on each piece one command (or
   // none: braked) is in force.
-  std::array<double, 2 * kSentHistory + 2> cuts{};
-  std::size_t n = 0;
-  cuts[n++] = t_p;
+  cuts_.assign(1, t_p);
   for (const Sent& s : sent_) {
-    for (double e : {s.start_s, s.start_s + s.horizon_s}) {
-      if (e > t_p && e < t_s) cuts[n++] = e;
+    for (std::int64_t e : {s.start_ns, s.end_ns}) {
+      if (e > t_p && e < t_s) cuts_.push_back(e);
     }
   }
-  cuts[n++] = t_s;
-  std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(n));
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double a = cuts[k], b = cuts[k + 1];
+  cuts_.push_back(t_s);
+  std::sort(cuts_.begin(), cuts_.end());
+  for (std::size_t k = 0; k + 1 < cuts_.size(); ++k) {
+    const std::int64_t a = cuts_[k], b = cuts_[k + 1];
     if (!(b > a)) continue;
     const Sent* c = in_force(a, false);
-    prefix_.push_back(c != nullptr ? Segment{Interval(c->v), Interval(c->u), b - a, false}
-                                   : Segment{Interval(0.0), Interval(0.0), b - a, true});
+    const Interval d = seconds_of_ns(b - a);
+    prefix_.push_back(c != nullptr ? Segment::command(Interval(c->v), Interval(c->u), d)
+                                   : Segment::brake(d));
   }
 }
 
@@ -124,36 +131,37 @@ std::span<const TubeBox> Tracker::window(std::size_t lo_box, std::size_t hi_box)
   return {tube_.boxes.data() + lo, hi - lo + 1};
 }
 
-bool Tracker::validate_prefix(const StateBox& pose, double t_p, double t_s, StateBox& at_start) {
+bool Tracker::validate_prefix(const StateBox& pose, std::int64_t t_p, std::int64_t t_s,
+                              StateBox& at_start) {
   build_prefix(t_p, t_s);
   const std::size_t here = locator_.current();
   const auto win = window(here, here + settings_.locator.window_ahead);
   at_start = pose;
-  double t = t_p;
   for (const Segment& seg : prefix_) {
-    validator_.check(at_start, t, seg, win, check_);
+    validator_.check(at_start, seg, win, check_);
     if (!check_.ok) return false;
     at_start = check_.end;
-    t += seg.duration_s;
   }
   // Without a prefix (t_s == t_p) the pose itself must be in the tube.
   if (prefix_.empty()) return covered_by(pose, win, settings_.validator.cover);
   return true;
 }
 
-bool Tracker::try_command(const StateBox& e, double t_s, double v, double u, double horizon,
-                          std::size_t target, FallbackLevel level, CycleReport& report) {
+bool Tracker::try_command(const StateBox& e, std::int64_t t_s, double v, double u,
+                          std::int64_t horizon_ns, std::size_t target, FallbackLevel level,
+                          CycleReport& report) {
   const auto win = window(std::min(report.box, target), std::max(report.box, target));
   // Validated from time 0 (the system is autonomous): the enclosure's times are then exactly
-  // relative to the command's start, its last step ends exactly at the horizon (the wire format
+  // relative to the command's start, its last step ends at or after the horizon (the wire format
   // and the plant require [0, horizon] to be covered).
-  validator_.check(e, 0.0, Segment{Interval(v), Interval(u), horizon, false}, win, check_);
+  const Interval horizon = seconds_of_ns(horizon_ns);
+  validator_.check(e, Segment::command(Interval(v), Interval(u), horizon), win, check_);
   if (!check_.ok) {
     ++counters_.validation_failures[static_cast<std::size_t>(level)];
     if (report.reason.empty()) {
       std::ostringstream os;
       os << "level " << static_cast<int>(level) << " (v " << v << ", u " << u << ", horizon "
-         << horizon << "): " << check_.reason;
+         << horizon.upper() << "): " << check_.reason;
       report.reason = os.str();
     }
     return false;
@@ -162,8 +170,8 @@ bool Tracker::try_command(const StateBox& e, double t_s, double v, double u, dou
   c.seq = next_seq_++;
   c.v = v;
   c.u = u;
-  c.start_s = t_s;
-  c.horizon_s = horizon;
+  c.start_ns = t_s;
+  c.horizon_ns = horizon_ns;
   c.target_box = target;
   c.level = level;
   c.enclosure = check_.steps;
@@ -173,28 +181,29 @@ bool Tracker::try_command(const StateBox& e, double t_s, double v, double u, dou
   return true;
 }
 
-bool Tracker::try_moving(const SplinePlan& plan, const FlatState& x, const StateBox& e, double t_s,
-                         bool with_full, FallbackLevel first, CycleReport& report) {
+bool Tracker::try_moving(const SplinePlan& plan, const FlatState& x, const StateBox& e,
+                         std::int64_t t_s, bool with_full, FallbackLevel first,
+                         CycleReport& report) {
   // Reference half a period into the command: the middle of the zero-order hold.
-  report.reference = plan.spline.at(t_s - plan.t0_s + 0.5 * settings_.control_period_s);
+  report.reference =
+      plan.spline.at(spline_time(t_s) - plan.t0_s + 0.5 * settings_.control_period_s);
   const Control c = feedback_.control(x, *report.reference, settings_.control_period_s);
-  if (with_full &&
-      try_command(e, t_s, c.v, c.u, settings_.horizon_s, plan.target_box, first, report)) {
+  if (with_full && try_command(e, t_s, c.v, c.u, horizon_ns_, plan.target_box, first, report)) {
     return true;
   }
   const FallbackLevel shorter =
       first == FallbackLevel::kNominal ? FallbackLevel::kShorterHorizon : first;
-  for (double h : settings_.shorter_horizons_s) {
+  for (std::int64_t h : shorter_ns_) {
     if (try_command(e, t_s, c.v, c.u, h, plan.target_box, shorter, report)) return true;
   }
   return false;
 }
 
-bool Tracker::needs_replan(const FlatState& x, double t_s, std::size_t box) const {
+bool Tracker::needs_replan(const FlatState& x, std::int64_t t_s, std::size_t box) const {
   if (!spline_) return true;
   const SplinePlan& p = *spline_;
   if (box >= p.target_box || box < p.from_box) return true;
-  const double s = t_s - p.t0_s;
+  const double s = spline_time(t_s) - p.t0_s;
   if (p.spline.duration() - s < settings_.replan_remaining_s) return true;
   const FlatReference r = p.spline.at(s);
   return std::hypot(x.z[0] - r.z[0], x.z[1] - r.z[1]) > settings_.replan_distance_m;
@@ -206,17 +215,61 @@ void Tracker::record(CycleReport& report) {
   if (!report.command) return;
   const TrackerCommand& c = *report.command;
   // A new command supersedes everything scheduled at or after its start (as in the plant).
-  std::erase_if(sent_, [&](const Sent& s) { return s.start_s >= c.start_s; });
-  sent_.push_back({c.v, c.u, c.start_s, c.horizon_s, std::move(candidate_enclosure_)});
-  if (sent_.size() > kSentHistory) sent_.erase(sent_.begin());
+  std::erase_if(sent_, [&](const Sent& s) { return s.start_ns >= c.start_ns; });
+  sent_.push_back(
+      {c.v, c.u, c.start_ns, c.start_ns + c.horizon_ns, std::move(candidate_enclosure_)});
 }
 
-bool Tracker::contradicts_enclosure(const StateBox& pose, double t_p) const {
+void Tracker::forget_before(std::int64_t t) {
+  // Uncertain prefix: a command may be the one in force until its own end (a later one may have
+  // been refused). In process, also only until its successor starts.
+  std::size_t keep = 0;
+  for (std::size_t i = 0; i < sent_.size(); ++i) {
+    const bool ended = sent_[i].end_ns <= t;
+    const bool superseded =
+        !settings_.uncertain_prefix && i + 1 < sent_.size() && sent_[i + 1].start_ns <= t;
+    if (!ended && !superseded) {
+      if (keep != i) sent_[keep] = std::move(sent_[i]);
+      ++keep;
+    }
+  }
+  sent_.resize(keep);
+}
+
+bool Tracker::contradicts_estimate(const StateBox& pose, std::int64_t t_p, std::string& why) {
+  if (estimate_ && estimate_->time_ns <= t_p) {
+    StateBox e = estimate_->box;
+    build_prefix(estimate_->time_ns, t_p);
+    bool ok = true;
+    for (const Segment& seg : prefix_) ok = ok && validator_.enclose(e, seg, e);
+    if (ok) {
+      const StateBox both = intersect(e, pose);
+      if (is_empty(both)) {
+        std::ostringstream os;
+        os.precision(17);
+        os << "pose " << pose.transpose() << " at t = " << t_p
+           << " ns is disjoint from the validated estimate " << e.transpose()
+           << " (the state consistent with every earlier pose under the declared bounds)";
+        why = os.str();
+        return true;
+      }
+      estimate_ = Estimate{t_p, both};
+      return false;
+    }
+    ++counters_.monitor_restarts;
+  } else if (estimate_) {
+    return false;  // an older pose than the estimate's: nothing to add
+  }
+  estimate_ = Estimate{t_p, pose};
+  return false;
+}
+
+bool Tracker::contradicts_enclosure(const StateBox& pose, std::int64_t t_p) const {
   const Sent* c = in_force(t_p, false);
   if (c == nullptr) return false;
   // Times of the enclosure are relative to the command's start; only a step whose time interval
   // surely contains t_p (the outward-rounded relative time) gives a valid claim about x(t_p).
-  const Interval rel = Interval(t_p) - Interval(c->start_s);
+  const Interval rel = seconds_of_ns(t_p - c->start_ns);
   for (const TimedStateBox& b : c->enclosure) {
     if (rel.subset_of(b.time)) return is_empty(intersect(pose, b.box));
   }
@@ -227,47 +280,45 @@ void Tracker::command_not_sent() {
   if (!sent_.empty()) sent_.pop_back();
 }
 
-void Tracker::halt_on_model_violation(const StateBox& pose, double t_p, double t_s,
+void Tracker::halt_on_model_violation(const StateBox& pose, std::int64_t t_p, std::int64_t t_s,
                                       CycleReport& report) {
   ++counters_.model_violations;
   halted_ = true;
-  report.reason = "pose disjoint from the validated enclosure: the plant is outside the model";
+  report.reason = "the plant is outside the declared model: " + report.reason;
   StateBox e;
   // Best effort: a stop validated from the measured pose under the declared model.
   if (validate_prefix(pose, t_p, t_s, e)) {
-    try_command(e, t_s, 0.0, 0.0, settings_.stop_horizon_s, locator_.current(),
-                FallbackLevel::kSafeStop, report);
+    try_command(e, t_s, 0.0, 0.0, stop_ns_, locator_.current(), FallbackLevel::kSafeStop, report);
   }
   report.status = CycleStatus::kModelViolation;
   record(report);
 }
 
-void Tracker::track_or_stop(const StateBox& e, double start_s, CycleReport& report) {
+void Tracker::track_or_stop(const StateBox& e, std::int64_t start_ns, CycleReport& report) {
   const auto box = locator_.locate(tube_, e);
   if (!box) {
     ++counters_.lost;
     report.reason = "enclosure at the command start is in no tube box of the search window";
   } else {
     report.box = *box;
-    const Sent* now = in_force(start_s, true);
+    const Sent* now = in_force(start_ns, true);
     const FlatState x{{e(0).mid(), e(1).mid()}, e(2).mid(), now != nullptr ? now->v : 0.0};
-    if (needs_replan(x, start_s, *box)) {
-      spline_ = planner_.plan(tube_, *box, x, start_s);
+    if (needs_replan(x, start_ns, *box)) {
+      spline_ = planner_.plan(tube_, *box, x, spline_time(start_ns));
       ++counters_.replans;
       if (!spline_->enclosure_checked) ++counters_.spline_check_failures;
     }
     report.status = CycleStatus::kTracking;
-    if (try_moving(*spline_, x, e, start_s, true, FallbackLevel::kNominal, report)) {
+    if (try_moving(*spline_, x, e, start_ns, true, FallbackLevel::kNominal, report)) {
       return;
     }
-    SplinePlan alt = planner_.plan(tube_, *box, x, start_s, true);
-    if (try_moving(alt, x, e, start_s, true, FallbackLevel::kOtherEndpoint, report)) {
+    SplinePlan alt = planner_.plan(tube_, *box, x, spline_time(start_ns), true);
+    if (try_moving(alt, x, e, start_ns, true, FallbackLevel::kOtherEndpoint, report)) {
       spline_ = alt;
       return;
     }
   }
-  if (try_command(e, start_s, 0.0, 0.0, settings_.stop_horizon_s, report.box,
-                  FallbackLevel::kSafeStop, report)) {
+  if (try_command(e, start_ns, 0.0, 0.0, stop_ns_, report.box, FallbackLevel::kSafeStop, report)) {
     report.status = CycleStatus::kStopped;
     spline_.reset();  // restart from rest with a fresh spline
   } else {
@@ -275,11 +326,11 @@ void Tracker::track_or_stop(const StateBox& e, double start_s, CycleReport& repo
   }
 }
 
-CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double start_s) {
-  if (!std::isfinite(pose_time_s) || !std::isfinite(start_s) || start_s < pose_time_s) {
+CycleReport Tracker::cycle(const StateBox& pose, std::int64_t pose_ns, std::int64_t start_ns) {
+  if (start_ns < pose_ns) {
     std::ostringstream os;
-    os << "tracker cycle: need finite pose time <= start time, got " << pose_time_s << " and "
-       << start_s;
+    os << "tracker cycle: need pose time <= start time, got " << pose_ns << " and " << start_ns
+       << " ns";
     throw std::invalid_argument(os.str());
   }
   ++counters_.cycles;
@@ -288,12 +339,22 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
     report.status = arrived_ ? CycleStatus::kFinished : CycleStatus::kHalted;
     return report;
   }
-  if (!settings_.uncertain_prefix && contradicts_enclosure(pose, pose_time_s)) {
-    halt_on_model_violation(pose, pose_time_s, start_s, report);
+  if (!unknown_until_ns_) {
+    origin_ns_ = pose_ns;
+    unknown_until_ns_ = pose_ns + ns_floor(settings_.unknown_command_s) + 1;
+  }
+  forget_before(estimate_ ? std::min(estimate_->time_ns, pose_ns) : pose_ns);
+  if (!settings_.uncertain_prefix && contradicts_enclosure(pose, pose_ns)) {
+    report.reason = "pose disjoint from the validated enclosure of the command in force";
+    halt_on_model_violation(pose, pose_ns, start_ns, report);
+    return report;
+  }
+  if (contradicts_estimate(pose, pose_ns, report.reason)) {
+    halt_on_model_violation(pose, pose_ns, start_ns, report);
     return report;
   }
   StateBox e;
-  if (!validate_prefix(pose, pose_time_s, start_s, e)) {
+  if (!validate_prefix(pose, pose_ns, start_ns, e)) {
     ++counters_.prefix_failures;
     report.status = CycleStatus::kPrefixInvalid;
     report.reason = "pose under the commands in force: " + check_.reason;
@@ -302,15 +363,15 @@ CycleReport Tracker::cycle(const StateBox& pose, double pose_time_s, double star
   }
   report.predicted = e;
   report.box = locator_.current();
-  if (subset_of(e, goal_) && try_command(e, start_s, 0.0, 0.0, settings_.stop_horizon_s, report.box,
-                                         FallbackLevel::kSafeStop, report)) {
+  if (subset_of(e, goal_) &&
+      try_command(e, start_ns, 0.0, 0.0, stop_ns_, report.box, FallbackLevel::kSafeStop, report)) {
     arrived_ = true;
     report.status = CycleStatus::kArrived;
     report.level = FallbackLevel::kNominal;  // stopping at the goal is the plan, not a fallback
     record(report);
     return report;
   }
-  track_or_stop(e, start_s, report);
+  track_or_stop(e, start_ns, report);
   record(report);
   return report;
 }

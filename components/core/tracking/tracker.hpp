@@ -26,9 +26,17 @@
 ///   then the shorter horizons, level 3 a safe stop (v = u = 0) from t_s. If even the stop cannot
 ///   be validated, nothing is sent: the command in force was validated up to its own horizon end
 ///   and is followed by the plant's brake, so the robot stays in the tube (status kHolding).
-///  Monitor: a pose that is disjoint from the validated enclosure of the command in force at its
-///  time proves that the plant is outside the declared model (the true state lies in both if the
-///  model holds). The tracker then tries one safe stop and halts: no validation can be trusted.
+///  Monitor (a set-membership observer): the estimate E, a box that holds the true state if the
+///  declared model holds, is the previous pose's estimate carried forward by validated
+///  integration under every command that may have been in force since (the same hull as the
+///  uncertain prefix, or the exact commands in process), intersected with the new pose. An empty
+///  intersection proves that the plant is outside the declared model (disturbance beyond its
+///  bounds, or a lying sensor); so does, in process, a pose disjoint from the validated enclosure
+///  of the command in force at its time. The tracker then tries one safe stop and halts: no
+///  validation can be trusted. The proof itself starts from the pose, not from E, so that it
+///  needs the model only from the pose on.
+///  Commands remembered: every one that may still be in force, by time (its own end, or in
+///  process also its successor's start), not by count.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -56,13 +64,14 @@ inline constexpr int kFallbackLevels = 4;  ///< levels 0..3 (those that can prod
 /// A validated command: what the plant must apply, and the proof.
 struct TrackerCommand {
   std::uint64_t seq = 0;
-  double v = 0.0;          ///< [m/s]
-  double u = 0.0;          ///< [rad/s]
-  double start_s = 0.0;    ///< absolute start time [s]
-  double horizon_s = 0.0;  ///< [s]
+  double v = 0.0;               ///< [m/s]
+  double u = 0.0;               ///< [rad/s]
+  std::int64_t start_ns = 0;    ///< absolute start time [ns], the caller's clock
+  std::int64_t horizon_ns = 0;  ///< [ns]: the settings' horizon rounded down
   std::size_t target_box = 0;
   FallbackLevel level = FallbackLevel::kNominal;
-  /// Whole-step enclosures from start to start + horizon, times relative to start_s.
+  /// Whole-step enclosures from start to (at least) start + horizon, times [s] relative to the
+  /// start.
   std::vector<TimedStateBox> enclosure;
 };
 
@@ -102,9 +111,12 @@ struct TrackerCounters {
   std::uint64_t replans = 0;
   std::uint64_t prefix_failures = 0;
   std::uint64_t lost = 0;
-  /// Poses disjoint from the validated enclosure of the command in force at their time: proof
-  /// that the plant left the declared model (disturbance beyond its bounds, or a lying sensor).
+  /// Poses that contradict the monitor's estimate (see the file comment): proof that the plant
+  /// left the declared model (disturbance beyond its bounds, or a lying sensor).
   std::uint64_t model_violations = 0;
+  /// Poses the monitor could not compare (integration from the estimate failed): it restarts
+  /// from the pose.
+  std::uint64_t monitor_restarts = 0;
 };
 
 class Tracker {
@@ -112,10 +124,12 @@ class Tracker {
   /// Throws std::invalid_argument for bad settings, an empty tube or an empty goal.
   Tracker(const TrackerSettings& settings, Tube tube, const StateBox& goal);
 
-  /// One control cycle (see the file comment). pose_time_s <= start_s, both finite
-  /// (std::invalid_argument otherwise). A returned command is recorded as in force from its start
-  /// (call command_not_sent() if it could not be sent).
-  CycleReport cycle(const StateBox& pose, double pose_time_s, double start_s);
+  /// One control cycle (see the file comment) for the pose at pose_ns and a command starting at
+  /// start_ns >= pose_ns (std::invalid_argument otherwise): times are exact nanoseconds of one
+  /// clock (the plant's; every duration in the proof comes from their differences). A returned
+  /// command is recorded as in force from its start (call command_not_sent() if it could not be
+  /// sent).
+  CycleReport cycle(const StateBox& pose, std::int64_t pose_ns, std::int64_t start_ns);
 
   /// Forgets the last returned command (it never reached the plant).
   void command_not_sent();
@@ -132,27 +146,45 @@ class Tracker {
   const TrackerCounters& counters() const noexcept { return counters_; }
   const TrackerSettings& settings() const noexcept { return settings_; }
   const std::optional<SplinePlan>& spline() const noexcept { return spline_; }
+  /// The monitor's estimate: a box that holds the true state at time_ns if the model holds.
+  struct Estimate {
+    std::int64_t time_ns = 0;
+    StateBox box;
+  };
+  /// None before the first pose.
+  const std::optional<Estimate>& estimate() const noexcept { return estimate_; }
+  /// Commands remembered as possibly in force (for tests: bounded by time, see the file comment).
+  std::size_t remembered_commands() const noexcept { return sent_.size(); }
 
  private:
   struct Sent {
-    double v, u, start_s, horizon_s;
-    std::vector<TimedStateBox> enclosure;  // times relative to start_s
+    double v, u;
+    std::int64_t start_ns, end_ns;
+    std::vector<TimedStateBox> enclosure;  // times relative to the start [s]
   };
 
-  bool validate_prefix(const StateBox& pose, double t_p, double t_s, StateBox& at_start);
-  void build_prefix(double t_p, double t_s);
-  const Sent* in_force(double t, bool left_limit) const;
+  bool validate_prefix(const StateBox& pose, std::int64_t t_p, std::int64_t t_s,
+                       StateBox& at_start);
+  void build_prefix(std::int64_t t_p, std::int64_t t_s);
+  const Sent* in_force(std::int64_t t, bool left_limit) const;
+  /// Seconds since the first pose: the spline's time (a reference, not part of any proof).
+  double spline_time(std::int64_t t_ns) const noexcept;
   std::span<const TubeBox> window(std::size_t lo_box, std::size_t hi_box) const;
-  bool try_command(const StateBox& e, double t_s, double v, double u, double horizon,
+  bool try_command(const StateBox& e, std::int64_t t_s, double v, double u, std::int64_t horizon_ns,
                    std::size_t target, FallbackLevel level, CycleReport& report);
-  bool try_moving(const SplinePlan& plan, const FlatState& x, const StateBox& e, double t_s,
+  bool try_moving(const SplinePlan& plan, const FlatState& x, const StateBox& e, std::int64_t t_s,
                   bool with_full, FallbackLevel first, CycleReport& report);
-  bool needs_replan(const FlatState& x, double t_s, std::size_t box) const;
+  bool needs_replan(const FlatState& x, std::int64_t t_s, std::size_t box) const;
   void record(CycleReport& report);
-  bool contradicts_enclosure(const StateBox& pose, double t_p) const;
-  void halt_on_model_violation(const StateBox& pose, double t_p, double t_s, CycleReport& report);
-  /// Lookup, spline, control and the fallback chain from the enclosure e at start_s.
-  void track_or_stop(const StateBox& e, double start_s, CycleReport& report);
+  bool contradicts_enclosure(const StateBox& pose, std::int64_t t_p) const;
+  /// Updates the estimate with the pose; true if they contradict (a model violation).
+  bool contradicts_estimate(const StateBox& pose, std::int64_t t_p, std::string& why);
+  /// Forgets the commands that cannot be in force at t or later.
+  void forget_before(std::int64_t t);
+  void halt_on_model_violation(const StateBox& pose, std::int64_t t_p, std::int64_t t_s,
+                               CycleReport& report);
+  /// Lookup, spline, control and the fallback chain from the enclosure e at start_ns.
+  void track_or_stop(const StateBox& e, std::int64_t start_ns, CycleReport& report);
 
   TrackerSettings settings_;
   Tube tube_;
@@ -162,8 +194,15 @@ class Tracker {
   TubeLocator locator_;
   CommandValidator validator_;
   std::optional<SplinePlan> spline_;
-  std::vector<Sent> sent_;  // the last few commands, by start time
+  std::vector<Sent> sent_;  // every command that may still be in force, by start time
   std::vector<Segment> prefix_;
+  std::vector<std::int64_t> cuts_;
+  std::optional<Estimate> estimate_;              // the monitor's
+  std::optional<std::int64_t> unknown_until_ns_;  // an earlier instance's command may run until
+  std::int64_t origin_ns_ = 0;                    // the first pose's time
+  std::int64_t horizon_ns_;                       // the settings' horizons, rounded down
+  std::int64_t stop_ns_;
+  std::vector<std::int64_t> shorter_ns_;
   SegmentCheck check_;
   std::vector<TimedStateBox> candidate_enclosure_;  // of the command being returned
   TrackerCounters counters_;

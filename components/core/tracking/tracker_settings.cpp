@@ -31,6 +31,17 @@ void check_tracker_settings(const TrackerSettings& s) {
   if (s.locator.window_ahead < 1) {
     fail("locator.window_ahead", ">= 1", static_cast<double>(s.locator.window_ahead));
   }
+  if (!(s.unknown_command_s >= 0.0) || !std::isfinite(s.unknown_command_s)) {
+    fail("unknown_command_s", "finite and >= 0", s.unknown_command_s);
+  }
+  if (s.unknown_command_s > 0.0 && !s.uncertain_prefix) {
+    fail("unknown_command_s", "0 unless uncertain_prefix is set", s.unknown_command_s);
+  }
+  if (s.unknown_speed.is_empty() || !s.unknown_speed.is_bounded() ||
+      s.unknown_turn_rate.is_empty() || !s.unknown_turn_rate.is_bounded()) {
+    fail("unknown_speed and unknown_turn_rate", "bounded, non-empty intervals",
+         s.unknown_speed.upper());
+  }
   check_feedback_settings(s.feedback);
 }
 

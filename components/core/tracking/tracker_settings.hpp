@@ -21,8 +21,8 @@ struct TrackerSettings {
   /// Fallback level 1: the same control with these shorter horizons, tried in order
   /// (each in [control_period_s, horizon_s)).
   std::vector<double> shorter_horizons_s = {0.06, 0.04};
-  /// Horizon of the safe stop command (v = u = 0) [s] (> 0): while it is in force the turn-rate
-  /// disturbance still acts (the model applies u = 0 + e), afterwards the plant is braked.
+  /// Horizon of the safe stop command (v = u = 0) [s] (> 0): the plant is braked while it is in
+  /// force and afterwards (core/model/stop_model.hpp).
   double stop_horizon_s = 0.04;
   /// Boxes before the robot's box and after the spline's target that the validation may use.
   std::size_t check_behind = 8;
@@ -35,9 +35,18 @@ struct TrackerSettings {
   /// false: the commands the tracker returned are in force exactly as returned (in process).
   /// true: the plant may have refused some (late arrival): the prefix from the pose to the new
   /// command's start is validated under the hull of the controls of every command whose window
-  /// meets it and of the brake (v = u = 0) - the tracker process sets this. The model monitor is
-  /// off then (it needs to know which command ran).
+  /// meets it and of the brake (v = u = 0) - the tracker process sets this. The model monitor
+  /// uses the same hull between two poses.
   bool uncertain_prefix = false;
+
+  /// A command of an earlier instance of the tracker (a restart) may still run at the plant,
+  /// unknown to this one: for this long [s] (>= 0) after the first pose this tracker sees, the
+  /// prefix and the monitor assume that any command with v in unknown_speed and u in
+  /// unknown_turn_rate may be in force (what the plant accepts). It must cover the plant's
+  /// max_command_lead_s + max_command_horizon_s. 0: none (in process). Needs uncertain_prefix.
+  double unknown_command_s = 0.0;
+  Interval unknown_speed = Interval(0.0);
+  Interval unknown_turn_rate = Interval(0.0);
 
   /// validator.cover.dims decides what "inside the tube" means everywhere (the tracker copies it
   /// into locator.dims and reference.dims).

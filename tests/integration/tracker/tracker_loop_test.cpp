@@ -54,7 +54,7 @@ Scenario scenario() {
 double seconds(std::int64_t ns) { return static_cast<double>(ns - kEpoch) * 1e-9; }
 
 TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
-  TrackerLoop loop(settings(), scenario(), kEpoch);
+  TrackerLoop loop(settings(), scenario());
   EXPECT_NE(loop.on_tube(tube_message(corridor(1.0), 7)).find('7'), std::string::npos);
   plant::DubinsPlant p(
       Eigen::Vector3d(1.0, 1.0, 1.5707963),
@@ -103,7 +103,7 @@ TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
 }
 
 TEST(TrackerLoop, RefusesATubeTheRobotIsNotInAndAMalformedOne) {
-  TrackerLoop loop(settings(), scenario(), kEpoch);
+  TrackerLoop loop(settings(), scenario());
   loop.on_tube(tube_message(corridor(1.0), 1));
   msg::StateEnclosure pose;
   pose.header.stamp = plant_node::time_from_ns(kEpoch);
@@ -136,7 +136,7 @@ msg::StateEnclosure pose_at(double x, double y, double theta, std::uint64_t seq,
 TEST(TrackerLoop, ATrackerStartedMidRunLocatesTheRobotAlongTheWholeTube) {
   plant::PolylineTubeSpec spec;
   spec.waypoints = {{1.0, 1.0}, {1.0, 9.0}};
-  TrackerLoop loop(settings(), scenario(), kEpoch);
+  TrackerLoop loop(settings(), scenario());
   const msg::Tube tube = tube_message(spec, 5);
   ASSERT_GT(tube.boxes.size(), 40U);  // far beyond the locator's window of 16 boxes
   loop.on_tube(tube);
@@ -149,7 +149,7 @@ TEST(TrackerLoop, ATrackerStartedMidRunLocatesTheRobotAlongTheWholeTube) {
 
 // Poses stop: the missed deadline is said once per silence, and again after poses came back.
 TEST(TrackerLoop, SaysAMissedPoseDeadlineOncePerSilence) {
-  TrackerLoop loop(settings(), scenario(), kEpoch);
+  TrackerLoop loop(settings(), scenario());
   loop.on_pose_deadline_missed();  // before any pose: no stream has fallen silent
   loop.on_tube(tube_message(corridor(1.0), 1));
   EXPECT_TRUE(loop.tick(kEpoch).warnings.empty());
@@ -175,8 +175,8 @@ TEST(TrackerLoop, SaysAMissedPoseDeadlineOncePerSilence) {
 // command is the same but for its header stamp (the time it was made). The markers of a cycle
 // come once, after it, built on demand.
 TEST(TrackerLoop, ACommandMadeAtThePosesArrivalIsTheOneTheLoopWouldMakeLater) {
-  TrackerLoop at_arrival(settings(), scenario(), kEpoch);
-  TrackerLoop later(settings(), scenario(), kEpoch);
+  TrackerLoop at_arrival(settings(), scenario());
+  TrackerLoop later(settings(), scenario());
   at_arrival.on_tube(tube_message(corridor(1.0), 3));
   later.on_tube(tube_message(corridor(1.0), 3));
   EXPECT_FALSE(at_arrival.take_markers().has_value());  // no cycle yet

@@ -68,7 +68,7 @@ TEST(PlantDefenceClosedLoop, AcceptsEveryCommandOfTheTrackerOnTheReferenceTube) 
     }
     const StateBox pose = plant.measure();
     const tracking::CycleReport r =
-        tracker.cycle(pose, static_cast<double>(k) * 0.02, static_cast<double>(k + 1) * 0.02);
+        tracker.cycle(pose, t_p, t_p + kPeriod);  // one clock: the plant's
     if (!r.command) continue;
     ++sent;
     const msg::Command c =

@@ -66,7 +66,7 @@ StateBox pose() {
 msg::Command tracker_command() {
   const Tube tube = corridor();
   tracking::Tracker tracker(tracker_settings(), tube, plant::goal_at_end(corridor_spec(), 0.3));
-  const tracking::CycleReport r = tracker.cycle(pose(), 0.0, 0.02);
+  const tracking::CycleReport r = tracker.cycle(pose(), 0, 20'000'000);
   EXPECT_EQ(r.status, tracking::CycleStatus::kTracking) << r.reason;
   if (!r.command) return {};
   EXPECT_GT(r.command->v, 0.0);

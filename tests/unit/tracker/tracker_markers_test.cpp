@@ -33,7 +33,7 @@ TEST(TrackerMarkers, ATrackingCycleShowsItsReferencePointInTheTube) {
   tracking::Tracker t({}, plant::make_polyline_tube(corridor()),
                       plant::goal_at_end(corridor(), 0.25));
   const StateBox pose = pose_box(1.0, 1.5, 1.5707963);
-  const tracking::CycleReport r = t.cycle(pose, 10.0, 10.02);
+  const tracking::CycleReport r = t.cycle(pose, 10'000'000'000, 10'020'000'000);
   ASSERT_EQ(r.status, tracking::CycleStatus::kTracking) << r.reason;
   const msg::MarkerArray a = tracker_markers(r, pose, t, 10'020'000'000, "map");
   const msg::Marker* ref = find_marker(a, "reference");
@@ -49,7 +49,7 @@ TEST(TrackerMarkers, ACycleWithoutAMovingCandidateShowsNoReference) {
   tracking::Tracker t({}, plant::make_polyline_tube(corridor()),
                       plant::goal_at_end(corridor(), 0.25));
   const StateBox lost = pose_box(5.0, 1.5, 1.5707963);  // in no tube box
-  const tracking::CycleReport r = t.cycle(lost, 10.0, 10.02);
+  const tracking::CycleReport r = t.cycle(lost, 10'000'000'000, 10'020'000'000);
   ASSERT_FALSE(r.reference.has_value()) << tracking::to_string(r.status);
   const msg::MarkerArray a = tracker_markers(r, lost, t, 10'020'000'000, "map");
   EXPECT_EQ(find_marker(a, "reference"), nullptr);

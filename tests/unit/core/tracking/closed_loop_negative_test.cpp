@@ -5,6 +5,7 @@
 #include <span>
 
 #include "closed_loop_cases.hpp"
+#include "core/interval/duration.hpp"
 #include "core/plant/polyline_tube.hpp"
 #include "core/tracking/command_validator.hpp"
 #include "core/tracking/tracker.hpp"
@@ -29,12 +30,13 @@ TEST(NegativeValidation, ACommandIntoTheWallIsRejectedAndAShortOneAccepted) {
   tracking::CommandValidator v(tracking::ValidatorSettings{});
   tracking::SegmentCheck check;
   const StateBox start = pose_box(1.2, 2.0, 1.5707963);  // 10 cm from the right wall, heading north
-  const tracking::Segment into_wall{Interval(0.5), Interval(-1.0), 1.0, false};
-  v.check(start, 0.0, into_wall, tube.boxes, check);
+  const auto into_wall = tracking::Segment::command(Interval(0.5), Interval(-1.0), Interval(1.0));
+  v.check(start, into_wall, tube.boxes, check);
   EXPECT_FALSE(check.ok);
   EXPECT_NE(check.reason.find("leaves the tube"), std::string::npos) << check.reason;
   // The same control for 40 ms cannot reach the wall: the check is not a blanket refusal.
-  v.check(start, 0.0, {Interval(0.5), Interval(-1.0), 0.04, false}, tube.boxes, check);
+  v.check(start, tracking::Segment::command(Interval(0.5), Interval(-1.0), Interval(0.04)),
+          tube.boxes, check);
   EXPECT_TRUE(check.ok) << check.reason;
   // Sound against the closed-form flow: the end box holds the corners' end states.
   const Eigen::Vector3d x0(1.2, 2.0, 1.5707963);
@@ -85,14 +87,16 @@ TEST(NegativeValidation, DisturbanceBeyondTheDeclaredBoundsIsDetected) {
 
 TEST(TrackerCommand, EnclosureCoversExactlyItsWindowRelativeToTheStart) {
   // The wire contract (vtt_msgs/Command, the plant's gate): step times relative to the start,
-  // consecutive, from exactly 0 to exactly the horizon.
+  // consecutive, from exactly 0 to the horizon (the first double at or after its exact ns).
   tracking::Tracker t({}, make_polyline_tube(corridor()), goal_at_end(corridor(), 0.25));
-  const tracking::CycleReport r = t.cycle(pose_box(1.0, 1.5, 1.5707963), 1234.56, 1234.58);
+  const tracking::CycleReport r =
+      t.cycle(pose_box(1.0, 1.5, 1.5707963), 1'234'560'000'000, 1'234'580'000'000);
   ASSERT_TRUE(r.command.has_value()) << r.reason;
   const auto& e = r.command->enclosure;
   ASSERT_FALSE(e.empty());
   EXPECT_EQ(e.front().time.lower(), 0.0);
-  EXPECT_EQ(e.back().time.upper(), r.command->horizon_s);
+  EXPECT_EQ(e.back().time.upper(), seconds_of_ns(r.command->horizon_ns).upper());
+  EXPECT_GE(e.back().time.upper() * 1e9, static_cast<double>(r.command->horizon_ns));
   for (std::size_t k = 1; k < e.size(); ++k) EXPECT_EQ(e[k].time.lower(), e[k - 1].time.upper());
 }
 

@@ -58,6 +58,28 @@ TEST(FlatFeedback, ControlRecoversTheFlatInverseOnACircle) {
   EXPECT_NEAR(c.u, speed / radius, 1e-12);
 }
 
+TEST(FlatFeedback, TurnRateDividesByTheCompensatorState) {
+  // design.md: u = (omega2 cos(theta) - omega1 sin(theta)) / v with v the compensator state (the
+  // speed in force when the command is computed), not the speed integrated over the next period.
+  // A large tangential omega makes the two differ by a factor 1.5 here.
+  FeedbackSettings s;
+  s.max_turn_rate = 10.0;
+  s.max_speed = 2.0;
+  const FlatFeedback fb(s);
+  FlatState x;
+  x.z = {0.0, 0.0};
+  x.theta = 0.0;
+  x.v = 0.5;
+  FlatReference r;
+  r.z = x.z;
+  r.dz = {0.5, 0.0};
+  r.ddz = {12.5, 0.3};  // omega = (12.5, 0.3): v' = 12.5, lateral 0.3
+  const double period = 0.02;
+  const Control c = fb.control(x, r, period);
+  EXPECT_NEAR(c.v, 0.5 + 12.5 * period, 1e-12);
+  EXPECT_NEAR(c.u, 0.3 / 0.5, 1e-12);
+}
+
 TEST(FlatFeedback, DefinedAtZeroSpeedAndClamped) {
   FeedbackSettings s;
   s.min_speed = 0.05;
