@@ -341,7 +341,9 @@ CycleReport Tracker::cycle(const StateBox& pose, std::int64_t pose_ns, std::int6
   }
   if (!unknown_until_ns_) {
     origin_ns_ = pose_ns;
-    unknown_until_ns_ = pose_ns + ns_floor(settings_.unknown_command_s) + 1;
+    // Rounded up to the ns: [pose, until) covers the whole unknown_command_s.
+    const std::int64_t unknown = ns_floor(settings_.unknown_command_s);
+    unknown_until_ns_ = pose_ns + unknown + (settings_.unknown_command_s > 0.0 ? 1 : 0);
   }
   forget_before(estimate_ ? std::min(estimate_->time_ns, pose_ns) : pose_ns);
   if (!settings_.uncertain_prefix && contradicts_enclosure(pose, pose_ns)) {

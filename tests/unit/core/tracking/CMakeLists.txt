@@ -10,7 +10,7 @@ vtt_add_test(tracking_unit_test
 # Closed loop against the in-process plant; the reference tube is planned from
 # config/scenarios/reference.yaml (read from the source tree).
 vtt_add_test(tracking_closed_loop_test
-  SOURCES closed_loop_test.cpp closed_loop_negative_test.cpp
+  SOURCES closed_loop_test.cpp closed_loop_negative_test.cpp model_monitor_test.cpp
   LIBS vtt::closed_loop vtt::scenario
   LABELS unit
   TIMEOUT 120)
