@@ -17,8 +17,20 @@
     command_deadline_s: 0.08
     max_command_horizon_s: 0.5
     max_command_lead_s: 0.5
+    # The worst case by default: the actuation disturbance is always at the bounds, held for a
+    # random time in (0, 2 x disturbance_switch_period_s], at the corner that pushes the car away
+    # from the centre of its tube box (a random corner before the tube is known). Also: none,
+    # uniform (zero mean, never at the bounds), bang_bang (random corners every period).
     disturbance_switch_period_s: 0.005
-    disturbance_mode: uniform
+    disturbance_mode: worst_case
+    # What the simulated car applies, separate from what the proof assumes: the scenario's
+    # declared bounds times this. 1 applies exactly the declared bounds; above 1 (1.5, 5, 25 in
+    # the negative tests) simulates beyond them: warned at start, the tracker's model-violation
+    # monitor must notice. The plant's own re-check of commands always uses the declared bounds.
+    applied_disturbance_scale: 1.0
+    # Where the truth lies in the pose enclosure: corner (exactly on a random corner, the worst
+    # case for the proof) or uniform (offset uniformly inside the sensor bounds).
+    sensor_mode: corner
     max_run_time_s: 120.0
     linger_s: 0.5
     # Defence in depth: the plant checks every command against the tube itself (the claimed

@@ -1,6 +1,7 @@
 #include "plant/plant_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,17 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 /// moves the heading by < 1e-10 rad, far below what any enclosure resolves.
 constexpr std::int64_t kBrakeNs = 1;
 
+/// What the simulated car applies: the declared bounds times applied_disturbance_scale.
+plant::DisturbanceBounds applied_bounds(const ControllerSettings& s) {
+  const double k = s.applied_disturbance_scale;
+  if (!(k >= 0.0) || !std::isfinite(k)) {
+    std::ostringstream os;
+    os << "PlantController: applied_disturbance_scale must be finite and >= 0, got " << k;
+    throw std::invalid_argument(os.str());
+  }
+  return {s.disturbance.dv * k, s.disturbance.du * k};
+}
+
 }  // namespace
 
 std::uint64_t PlantCounters::refused_total() const {
@@ -32,12 +44,27 @@ PlantController::PlantController(const ControllerSettings& settings, std::int64_
       epoch_ns_(epoch_ns),
       time_ns_(epoch_ns),
       plant_(settings.x0,
-             plant::DisturbanceSource(settings.disturbance, settings.disturbance_mode,
+             plant::DisturbanceSource(applied_bounds(settings), settings.disturbance_mode,
                                       settings.seed * 2 + 1, settings.switch_period_s),
              0.0),
-      sensor_(settings.sensor, settings.seed * 2 + 2),
+      sensor_(settings.sensor, settings.seed * 2 + 2, settings.sensor_mode),
       gate_(settings.gate) {
   if (is_empty(settings.goal)) throw std::invalid_argument("PlantController: empty goal box");
+  if (settings.disturbance_mode == plant::DisturbanceMode::kAdversarial) {
+    throw std::invalid_argument(
+        "PlantController: adversarial disturbance needs an adversary before the first tube; "
+        "use worst_case");
+  }
+  const plant::DisturbanceBounds& applied = plant_.disturbance().bounds();
+  if (applied.dv > settings.disturbance.dv || applied.du > settings.disturbance.du) {
+    std::ostringstream os;
+    os << "simulating beyond the declared bounds: the car applies |d| <= " << applied.dv
+       << ", |e| <= " << applied.du << " rad/s (applied_disturbance_scale "
+       << settings.applied_disturbance_scale
+       << "), the scenario declares |d| <= " << settings.disturbance.dv
+       << ", |e| <= " << settings.disturbance.du << " rad/s: the proof does not cover this run";
+    event(true, os.str());
+  }
 }
 
 std::vector<PlantEvent> PlantController::take_events() { return std::exchange(events_, {}); }
@@ -187,8 +214,22 @@ void PlantController::drop_stale_awaiting() {
 void PlantController::on_tube(PreparedTube tube, std::int64_t now_ns) {
   advance(now_ns);
   const std::uint64_t refused = gate_.tube().tubes_refused();
+  // The worst-case disturbance pushes away from the centre of the tube in force: built from a
+  // new plan here (install takes the tube), installed only if the plant adopts that plan.
+  const std::uint64_t plan = tube.plan_id;
+  plant::DisturbanceSource::Adversary adversary;
+  if (tube.tube && !tube.tube->boxes.empty() && plan != gate_.tube().plan_id()) {
+    std::vector<StateBox> boxes;
+    boxes.reserve(tube.tube->boxes.size());
+    for (const TubeBox& b : tube.tube->boxes) boxes.push_back(b.state);
+    const bool pose = settings_.gate.tube.validator.cover.dims == tracking::CoverDims::kPose;
+    adversary = plant::away_from_tube_centre(std::move(boxes), pose ? 3 : 2);
+  }
   const std::string line = gate_.install_tube(std::move(tube), pose_);
   event(gate_.tube().tubes_refused() > refused, line);
+  if (adversary && gate_.tube().has_tube() && gate_.tube().plan_id() == plan) {
+    plant_.disturbance().set_adversary(std::move(adversary));
+  }
   if (awaiting_tube_ && gate_.tube().has_tube()) {
     const msg::Command c = *std::exchange(awaiting_tube_, std::nullopt);
     apply(c, gate_.judge(c, time_ns_, {pose_, pose_ns_, windows_}));

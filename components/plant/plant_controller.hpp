@@ -29,10 +29,19 @@ namespace vtt::plant_node {
 
 struct ControllerSettings {
   GateLimits gate;
-  plant::DisturbanceBounds disturbance;  ///< the scenario's bounds
-  plant::DisturbanceMode disturbance_mode = plant::DisturbanceMode::kUniform;
+  /// The declared bounds (the scenario's: what the proof assumes; the plant's own re-check
+  /// declares the same in gate.tube.validator).
+  plant::DisturbanceBounds disturbance;
+  /// The simulated car applies the declared bounds times this (>= 0): above 1 it simulates
+  /// beyond the declared bounds (negative tests), which the constructor reports as a warning.
+  double applied_disturbance_scale = 1.0;
+  /// kWorstCase pushes away from the centre of the tube box the car is in
+  /// (plant::away_from_tube_centre over the tube in force; before one: a random corner).
+  /// kAdversarial is refused (it would need an adversary before the first tube).
+  plant::DisturbanceMode disturbance_mode = plant::DisturbanceMode::kWorstCase;
   double switch_period_s = 0.005;  ///< the disturbance is redrawn this often [s] (> 0)
   plant::SensorBounds sensor;      ///< half-widths of the pose enclosure
+  plant::SensorMode sensor_mode = plant::SensorMode::kCorner;
   StateBox goal;
   Eigen::Vector3d x0 = Eigen::Vector3d::Zero();  ///< true initial state (x, y, theta)
   std::uint64_t seed = 1;
@@ -91,6 +100,7 @@ class PlantController {
   /// enclosure lies inside the goal box.
   StateBox measure();
 
+  const ControllerSettings& settings() const { return settings_; }
   const Eigen::Vector3d& true_state() const { return plant_.state(); }
   std::int64_t time_ns() const { return time_ns_; }
   /// A command (moving or stop) is in force now.

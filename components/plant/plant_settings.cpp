@@ -1,9 +1,11 @@
 #include "plant/plant_settings.hpp"
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <vector>
 
 #include "config/path_parameter.hpp"
@@ -24,6 +26,11 @@ constexpr double kMinLoopPeriodS = 1e-4;
 // The disturbance is redrawn every switch period: far shorter would redraw millions of times
 // per pose period (a period of 1e-300 s hung the process).
 constexpr double kMinSwitchPeriodS = 1e-6;
+// Far beyond any negative test (25x); keeps the applied bounds finite.
+constexpr double kMaxDisturbanceScale = 1e3;
+// The spellings each mode parameter accepts (plant::to_string's).
+constexpr std::string_view kDisturbanceModes = "none, uniform, bang_bang, worst_case";
+constexpr std::string_view kSensorModes = "uniform, corner";
 
 double positive_or(const config::ParameterSet& p, std::string_view name, double fallback,
                    double min = 0.0) {
@@ -40,13 +47,17 @@ double non_negative_or(const config::ParameterSet& p, std::string_view name, dou
   return p.required_in_range<double>(name, 0.0, kMaxSeconds);
 }
 
-plant::DisturbanceMode mode_from(const config::ParameterSet& p) {
-  const std::string text = p.optional<std::string>("disturbance_mode", "uniform");
-  if (text == "none") return plant::DisturbanceMode::kNone;
-  if (text == "uniform") return plant::DisturbanceMode::kUniform;
-  if (text == "bang_bang") return plant::DisturbanceMode::kBangBang;
-  p.fail(*p.find("disturbance_mode"),
-         "expected one of none, uniform, bang_bang, got \"" + text + "\"");
+/// A mode parameter spelt as its to_string; `choices` lists the accepted spellings.
+template <class Mode>
+Mode mode_or(const config::ParameterSet& p, std::string_view name, Mode fallback,
+             std::optional<Mode> (*named)(std::string_view), std::string_view choices) {
+  if (!p.has(name)) return fallback;
+  const std::string text = p.required<std::string>(name);
+  const std::optional<Mode> mode = named(text);
+  if (!mode) {
+    p.fail(*p.find(name), "expected one of " + std::string(choices) + ", got \"" + text + "\"");
+  }
+  return *mode;
 }
 
 tracking::CoverDims containment_from(const config::ParameterSet& p) {
@@ -74,11 +85,26 @@ std::optional<Eigen::Vector3d> initial_state_from(const config::ParameterSet& p)
 }  // namespace
 
 PlantSettings plant_settings_from(const config::ParameterSet& p) {
-  p.expect_only({"scenario_file", "qos_file", "frame_id", "seed", "initial_state", "pose_period_s",
-                 "ground_truth_period_s", "status_period_s", "command_deadline_s",
-                 "max_command_horizon_s", "max_command_lead_s", "disturbance_switch_period_s",
-                 "disturbance_mode", "max_run_time_s", "linger_s", "containment",
-                 "tube_check_behind_boxes", "tube_check_ahead_boxes"});
+  p.expect_only({"scenario_file",
+                 "qos_file",
+                 "frame_id",
+                 "seed",
+                 "initial_state",
+                 "pose_period_s",
+                 "ground_truth_period_s",
+                 "status_period_s",
+                 "command_deadline_s",
+                 "max_command_horizon_s",
+                 "max_command_lead_s",
+                 "disturbance_switch_period_s",
+                 "disturbance_mode",
+                 "applied_disturbance_scale",
+                 "sensor_mode",
+                 "max_run_time_s",
+                 "linger_s",
+                 "containment",
+                 "tube_check_behind_boxes",
+                 "tube_check_ahead_boxes"});
   PlantSettings s;
   s.scenario_file = path_parameter(p, "scenario_file");
   s.qos_file = path_parameter(p, "qos_file");
@@ -95,7 +121,18 @@ PlantSettings plant_settings_from(const config::ParameterSet& p) {
   s.max_command_lead_s = non_negative_or(p, "max_command_lead_s", s.max_command_lead_s);
   s.disturbance_switch_period_s = positive_or(p, "disturbance_switch_period_s",
                                               s.disturbance_switch_period_s, kMinSwitchPeriodS);
-  s.disturbance_mode = mode_from(p);
+  s.disturbance_mode = mode_or(p, "disturbance_mode", s.disturbance_mode,
+                               &plant::disturbance_mode_named, kDisturbanceModes);
+  if (s.disturbance_mode == plant::DisturbanceMode::kAdversarial) {
+    p.fail(*p.find("disturbance_mode"),
+           "adversarial needs an adversary before the first tube; worst_case is adversarial "
+           "with a random corner until the tube is known");
+  }
+  s.applied_disturbance_scale =
+      p.has("applied_disturbance_scale")
+          ? p.required_in_range<double>("applied_disturbance_scale", 0.0, kMaxDisturbanceScale)
+          : s.applied_disturbance_scale;
+  s.sensor_mode = mode_or(p, "sensor_mode", s.sensor_mode, &plant::sensor_mode_named, kSensorModes);
   s.max_run_time_s = positive_or(p, "max_run_time_s", s.max_run_time_s);
   s.linger_s = non_negative_or(p, "linger_s", s.linger_s);
   s.containment = containment_from(p);
@@ -110,7 +147,9 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   c.gate.max_horizon_ns = seconds_to_ns(settings.max_command_horizon_s);
   c.gate.max_lead_ns = seconds_to_ns(settings.max_command_lead_s);
   c.disturbance = {scenario.disturbance.dv, scenario.disturbance.du};
-  // The plant's own check of every command uses the bounds the plant itself declares.
+  c.applied_disturbance_scale = settings.applied_disturbance_scale;
+  // The plant's own check of every command uses the DECLARED bounds (what the tracker's proof
+  // assumes), not what the simulation applies.
   c.gate.tube.validator.speed_disturbance = scenario.disturbance.dv;
   c.gate.tube.validator.turn_disturbance = scenario.disturbance.du;
   c.gate.tube.validator.cover.dims = settings.containment;
@@ -122,6 +161,7 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   c.disturbance_mode = settings.disturbance_mode;
   c.switch_period_s = settings.disturbance_switch_period_s;
   c.sensor = {scenario.sensor.x, scenario.sensor.y, scenario.sensor.theta};
+  c.sensor_mode = settings.sensor_mode;
   c.goal = scenario.goal;
   c.seed = settings.seed;
   if (settings.initial_state) {
@@ -157,7 +197,15 @@ std::string plant_parameters_help() {
   max_command_horizon_s        longer command horizons are refused (0.5)
   max_command_lead_s           commands starting further ahead are refused (0.5)
   disturbance_switch_period_s  the disturbance is redrawn this often (0.005)
-  disturbance_mode             none | uniform | bang_bang (uniform)
+  disturbance_mode             none | uniform | bang_bang | worst_case (worst_case): worst_case
+                               is always at the bounds, switches after random times in
+                               (0, 2 switch periods], and picks the corner that pushes the car
+                               away from the centre of its tube box
+  applied_disturbance_scale    the car applies the scenario's (declared) disturbance bounds times
+                               this (1); above 1 it simulates beyond the declared bounds (warned
+                               at start; negative tests), the plant's own check keeps the declared
+  sensor_mode                  uniform | corner: where the truth lies in the pose enclosure;
+                               corner: exactly on a random corner (corner)
   max_run_time_s               exit 1 if the goal is not reached by then (120)
   linger_s                     keep publishing after the goal, then exit 0 (0.5)
   containment                  pose | position: what the plant's own check of every command

@@ -36,7 +36,11 @@ struct PlantSettings {
   double max_command_horizon_s = 0.5;  ///< longer horizons are refused
   double max_command_lead_s = 0.5;     ///< commands starting later than this are refused
   double disturbance_switch_period_s = 0.005;
-  plant::DisturbanceMode disturbance_mode = plant::DisturbanceMode::kUniform;
+  plant::DisturbanceMode disturbance_mode = plant::DisturbanceMode::kWorstCase;
+  /// The simulated car applies the scenario's (declared) disturbance bounds times this (>= 0);
+  /// the plant's own re-check of commands and the proof keep the declared bounds.
+  double applied_disturbance_scale = 1.0;
+  plant::SensorMode sensor_mode = plant::SensorMode::kCorner;
   /// Give up (exit status 1) if the goal is not reached within this time [s] (> 0).
   double max_run_time_s = 120.0;
   /// Keep publishing this long after the goal is reached, so every reader gets the last

@@ -77,6 +77,12 @@ msg::DiagnosticArray make_plant_status(const PlantController& controller,
   add(s, k::kRevalidationMeanUs,
       micros(cost.count > 0 ? cost.total_ns / static_cast<std::int64_t>(cost.count) : 0));
   add(s, k::kRevalidationMaxUs, micros(cost.max_ns));
+  const ControllerSettings& settings = controller.settings();
+  add(s, k::kDisturbanceMode, std::string(plant::to_string(settings.disturbance_mode)));
+  std::ostringstream scale;
+  scale << settings.applied_disturbance_scale;
+  add(s, k::kAppliedDisturbanceScale, scale.str());
+  add(s, k::kSensorMode, std::string(plant::to_string(settings.sensor_mode)));
   msg::DiagnosticArray a;
   a.header.stamp = time_from_ns(stamp_ns);
   a.status.push_back(std::move(s));

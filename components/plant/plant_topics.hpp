@@ -59,6 +59,11 @@ inline constexpr std::string_view kTubesRefused = "tubes_refused";
 inline constexpr std::string_view kRevalidations = "revalidations";
 inline constexpr std::string_view kRevalidationMeanUs = "revalidation_mean_us";  ///< decimal
 inline constexpr std::string_view kRevalidationMaxUs = "revalidation_max_us";    ///< decimal
+/// What the simulated car does (plant.yaml): the disturbance mode and sensor mode (their
+/// parameter spellings) and the factor on the declared disturbance bounds it applies (decimal).
+inline constexpr std::string_view kDisturbanceMode = "disturbance_mode";
+inline constexpr std::string_view kAppliedDisturbanceScale = "applied_disturbance_scale";
+inline constexpr std::string_view kSensorMode = "sensor_mode";
 }  // namespace status_key
 
 }  // namespace vtt::plant_node

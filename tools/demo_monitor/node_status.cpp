@@ -54,6 +54,9 @@ NodeCounters node_counters(const RunRecord& record) {
     c.tracker_lost = status_count(*p, k::kTrackerLost);
     c.max_pose_lateness_ms =
         std::strtod(status_value(*p, k::kMaxPoseLateness).value_or("0").c_str(), nullptr);
+    c.disturbance_mode = status_value(*p, k::kDisturbanceMode).value_or("");
+    c.applied_disturbance_scale = status_value(*p, k::kAppliedDisturbanceScale).value_or("");
+    c.sensor_mode = status_value(*p, k::kSensorMode).value_or("");
   }
   if (const msg::DiagnosticStatus* t = find_status(record, NodeRole::kTracker)) {
     c.tracker_seen = true;

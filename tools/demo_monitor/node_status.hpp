@@ -29,6 +29,11 @@ struct NodeCounters {
   std::uint64_t safe_stops = 0;
   std::uint64_t tracker_lost = 0;
   double max_pose_lateness_ms = 0;  ///< the plant's worst pose delay (CPU starvation)
+  /// What the simulated car did: its disturbance and sensor modes and the factor on the declared
+  /// disturbance bounds it applied ("" / "" / "" when the plant did not say).
+  std::string disturbance_mode;
+  std::string applied_disturbance_scale;
+  std::string sensor_mode;
   // tracker
   bool tracker_seen = false;
   std::uint64_t commands_sent = 0;

@@ -84,6 +84,9 @@ RunSummary summarize(const RunRecord& record) {
   s.plant_max_pose_lateness_ms = c.max_pose_lateness_ms;
   s.fallbacks = c.fallbacks;
   s.validation_failures = c.validation_failures;
+  s.disturbance_mode = c.disturbance_mode;
+  s.applied_disturbance_scale = c.applied_disturbance_scale;
+  s.sensor_mode = c.sensor_mode;
   if (record.first_motion_ns != 0) {
     s.duration_s = static_cast<double>(record.last_truth_ns - record.first_motion_ns) * 1e-9;
   }
@@ -117,6 +120,13 @@ std::string to_json(const RunSummary& s) {
   os << ",\n  \"duration_s\": " << s.duration_s << ",\n  \"wall_time_s\": " << s.wall_time_s
      << ",\n  \"launcher_exit\": " << s.launcher_exit << ",\n  \"vendors\": ";
   json_string(os, s.vendors);
+  os << ",\n  \"disturbance_mode\": ";
+  json_string(os, s.disturbance_mode);
+  // A string: the plant's decimal text as it reported it ("" when it did not say).
+  os << ",\n  \"applied_disturbance_scale\": ";
+  json_string(os, s.applied_disturbance_scale);
+  os << ",\n  \"sensor_mode\": ";
+  json_string(os, s.sensor_mode);
   os << "\n}\n";
   return os.str();
 }
@@ -144,6 +154,8 @@ std::string to_text(const RunSummary& s) {
   for (const auto& [level, n] : s.fallbacks) os << " " << level << "=" << n;
   if (!s.validation_failures.empty()) os << "\n  validation failures per level:";
   for (const auto& [level, n] : s.validation_failures) os << " " << level << "=" << n;
+  os << "\n  plant: disturbance " << s.disturbance_mode << " x" << s.applied_disturbance_scale
+     << " the declared bounds, sensor " << s.sensor_mode;
   os << "\n  launcher exit status " << s.launcher_exit << "; " << s.vendors << "\n";
   return os.str();
 }

@@ -37,6 +37,11 @@ struct RunSummary {
   double wall_time_s = 0;  ///< the whole launch, as measured by the caller
   int launcher_exit = -1;  ///< vtt_launch's exit status (-1: not launched by the monitor)
   std::string vendors;     ///< e.g. "planner=fastdds tracker=cyclonedds plant=fastdds"
+  /// The plant's disturbance mode, the factor on the declared bounds it applied, and its
+  /// sensor mode (its status; "" if it did not say).
+  std::string disturbance_mode;
+  std::string applied_disturbance_scale;
+  std::string sensor_mode;
 
   /// The demo's success rule: goal reached, always inside the tube, and (when the monitor ran
   /// the launch) a clean launch.

@@ -7,7 +7,18 @@
 
 namespace vtt::plant {
 
-PoseSensor::PoseSensor(SensorBounds bounds, std::uint64_t seed) : bounds_(bounds), engine_(seed) {
+std::string_view to_string(SensorMode mode) {
+  return mode == SensorMode::kCorner ? "corner" : "uniform";
+}
+
+std::optional<SensorMode> sensor_mode_named(std::string_view name) {
+  if (name == "uniform") return SensorMode::kUniform;
+  if (name == "corner") return SensorMode::kCorner;
+  return std::nullopt;
+}
+
+PoseSensor::PoseSensor(SensorBounds bounds, std::uint64_t seed, SensorMode mode)
+    : bounds_(bounds), mode_(mode), engine_(seed) {
   for (double h : {bounds.hx, bounds.hy, bounds.htheta}) {
     if (!(h > 0.0) || !std::isfinite(h)) {
       std::ostringstream os;
@@ -22,14 +33,20 @@ StateBox PoseSensor::measure(const Eigen::Vector3d& truth) {
   const std::array<double, 3> h = {bounds_.hx, bounds_.hy, bounds_.htheta};
   StateBox box;
   for (int i = 0; i < 3; ++i) {
-    const double u01 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;  // [0, 1)
-    // Offset strictly inside (-h, h): the 1 - 1e-9 factor keeps the centre's rounding error
-    // from pushing the truth outside.
-    const double offset = (2.0 * u01 - 1.0) * h[i] * (1.0 - 1e-9);
-    const Interval centre(truth[i] + offset);
-    box(i) = centre + Interval(-h[i], h[i]);  // outward rounded
+    if (mode_ == SensorMode::kCorner) {
+      // truth + [0, 2h] or truth + [-2h, 0]: the bound at the truth is exact (adding 0), the
+      // other rounded outward; 2h is exact.
+      const double w = 2.0 * h[i];
+      box(i) = Interval(truth[i]) + ((engine_() & 1U) != 0 ? Interval(0.0, w) : Interval(-w, 0.0));
+    } else {
+      const double u01 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;  // [0, 1)
+      // Offset strictly inside (-h, h): the 1 - 1e-9 factor keeps the centre's rounding error
+      // from pushing the truth outside.
+      const double offset = (2.0 * u01 - 1.0) * h[i] * (1.0 - 1e-9);
+      box(i) = Interval(truth[i] + offset) + Interval(-h[i], h[i]);  // outward rounded
+    }
     if (!box(i).contains(truth[i])) {
-      // Cannot happen with the factor above; a box that misses the truth would be a lie.
+      // Cannot happen (see above); a box that misses the truth would be a lie.
       std::ostringstream os;
       os << "PoseSensor: enclosure " << box(i) << " misses the true value " << truth[i];
       throw std::logic_error(os.str());

@@ -3,7 +3,9 @@
 /// (the box is offset randomly inside the sensor bounds, as a real localisation would be).
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <random>
+#include <string_view>
 
 #include "core/tube/tube.hpp"
 
@@ -16,19 +18,35 @@ struct SensorBounds {
   double htheta = 0.01;
 };
 
+/// Where the truth lies in the pose box.
+enum class SensorMode {
+  kUniform,  ///< the box's centre is truth + o, every |o_i| < h_i drawn uniformly
+  /// The truth exactly on a corner of the box, the corner drawn at random each time: the worst
+  /// case for the proof (the enclosure holds the truth with no room to spare).
+  kCorner,
+};
+
+/// The parameter spelling: "uniform", "corner".
+std::string_view to_string(SensorMode mode);
+/// The mode spelt `name` (as to_string), or none.
+std::optional<SensorMode> sensor_mode_named(std::string_view name);
+
 class PoseSensor {
  public:
   /// Throws std::invalid_argument if a half-width is not finite and > 0.
-  PoseSensor(SensorBounds bounds, std::uint64_t seed);
+  PoseSensor(SensorBounds bounds, std::uint64_t seed, SensorMode mode = SensorMode::kUniform);
 
-  /// A box of half-widths (hx, hy, htheta), rounded outward, containing `truth`: its centre is
-  /// truth + o with every |o_i| < h_i drawn uniformly.
+  /// A box of half-widths (hx, hy, htheta), rounded outward, containing `truth` (lo <= truth <=
+  /// hi exactly): offset uniformly (kUniform) or with `truth` a bound of every component
+  /// (kCorner).
   StateBox measure(const Eigen::Vector3d& truth);
 
   const SensorBounds& bounds() const noexcept { return bounds_; }
+  SensorMode mode() const noexcept { return mode_; }
 
  private:
   SensorBounds bounds_;
+  SensorMode mode_;
   std::mt19937_64 engine_;
 };
 

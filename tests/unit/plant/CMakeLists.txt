@@ -5,3 +5,10 @@ vtt_add_test(plant_node_unit_test
   LABELS unit)
 # The closed-loop test plans the reference tube from config/scenarios/reference.yaml.
 target_compile_definitions(plant_node_unit_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The plant's worst case: parameters, applied vs declared disturbance, the tube's adversary.
+vtt_add_test(plant_worst_case_node_unit_test
+  SOURCES worst_case_plant_test.cpp
+  LIBS vtt::plant_node vtt::scenario
+  LABELS unit)
+target_compile_definitions(plant_worst_case_node_unit_test PRIVATE
+                           VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
