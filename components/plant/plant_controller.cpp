@@ -15,9 +15,9 @@ namespace vtt::plant_node {
 namespace {
 
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
-/// The brake is a zero-speed command of 1 ns that supersedes everything in force or scheduled
-/// (DubinsPlant has no cancel): after it the car is braked, and 1 ns of turn-rate disturbance
-/// moves the heading by < 1e-10 rad, far below what any enclosure resolves.
+/// The brake on silence drops every command in force or scheduled (DubinsPlant::brake) and is
+/// recorded for the re-check as a stop window of 1 ns that supersedes them: braked during it and
+/// after it, the car holds its pose exactly (core/model/stop_model.hpp).
 constexpr std::int64_t kBrakeNs = 1;
 
 /// What the simulated car applies: the declared bounds times applied_disturbance_scale.
@@ -264,7 +264,7 @@ void PlantController::on_silence(Silence cause, std::int64_t now_ns) {
   std::int64_t cancelled_end = time_ns_;
   for (const Window& w : windows_) cancelled_end = std::max(cancelled_end, w.end_ns);
   gate_.cancel_until(cancelled_end);
-  plant_.submit({0.0, 0.0, rel(time_ns_), static_cast<double>(kBrakeNs) * 1e-9});
+  plant_.brake();
   schedule({time_ns_, time_ns_ + kBrakeNs, 0.0, 0.0});
   silence_brake_ = true;
   was_stopped_by_fault_ = true;

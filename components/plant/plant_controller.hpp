@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/stop_model.hpp"
 #include "core/plant/dubins_plant.hpp"
 #include "core/plant/pose_sensor.hpp"
 #include "plant/command_gate.hpp"
@@ -118,8 +119,8 @@ class PlantController {
 
  private:
   using Window = ScheduledControl;
-  /// v == 0: the tracker's stop (or the plant's brake); silence after it is expected.
-  static bool is_stop(const Window& w) { return w.v == 0.0; }
+  /// The tracker's stop (or the plant's brake); silence after it is expected.
+  static bool is_stop(const Window& w) { return is_stop_command(w.v, w.u); }
 
   double rel(std::int64_t ns) const { return static_cast<double>(ns - epoch_ns_) * 1e-9; }
   bool commanded_at(std::int64_t t) const;
