@@ -3,6 +3,9 @@ add_subdirectory(launch)
 add_subdirectory(dds)
 if(TARGET vtt::plant_node)
   add_subdirectory(plant)
+  # The timing rule every process test uses (README.md), against the plant's refusal reasons.
+  vtt_add_test(vtt_timing_rule_test SOURCES timing_rule_test.cpp LIBS vtt::plant_node
+               LABELS integration TIMEOUT 30)
 endif()
 if(TARGET vtt::planner_node)
   add_subdirectory(planner)

@@ -15,9 +15,9 @@ add_dependencies(vtt_demo_run_test vtt_demo)  # which depends on every node
 foreach(mix cyclonedds fastdds mixed)
   add_test(NAME vtt_demo_${mix}
     COMMAND vtt_demo_run_test --gtest_filter=Vendors/DemoRun.*/${mix})
-  set_tests_properties(vtt_demo_${mix} PROPERTIES LABELS "integration;dds;slow" TIMEOUT 400
-                                                  RESOURCE_LOCK vtt_control_loop)
+  set_tests_properties(vtt_demo_${mix} PROPERTIES LABELS "integration;dds;slow;timing"
+                                                  TIMEOUT 400 RESOURCE_LOCK vtt_control_loop)
 endforeach()
 add_test(NAME vtt_demo_program COMMAND vtt_demo_run_test --gtest_filter=DemoProgram.*)
-set_tests_properties(vtt_demo_program PROPERTIES LABELS "integration;dds;slow" TIMEOUT 400
+set_tests_properties(vtt_demo_program PROPERTIES LABELS "integration;dds;slow;timing" TIMEOUT 400
                                                   RESOURCE_LOCK vtt_control_loop)

@@ -1,20 +1,20 @@
 // The main demo as real processes: planner, tracker and plant started by vtt_launch from the
 // bringup files, for each vendor mix, watched by the demo monitor on the ground-truth, pose,
 // command and status topics. Passes only if the plant reported the goal, the true state was in
-// the tube on every ground-truth sample, no command deadline was missed (unless the plant itself
-// was kept off the CPU for longer than that deadline), and the launch was clean (every process
+// the tube on every ground-truth sample, no command deadline was missed and no command refused
+// but for timing (the timing rule, ../timing_rule.hpp), and the launch was clean (every process
 // exited, and on SIGINT).
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "../launch/launcher_process.hpp"
 #include "../launch/temp_dir.hpp"
 #include "../plant/domain_lease.hpp"
+#include "../timing_rule.hpp"
 #include "config/parameter_file.hpp"
 #include "demo_monitor/demo_monitor.hpp"
 #include "demo_monitor/figure6.hpp"
@@ -49,14 +49,6 @@ std::string tail(const std::string& text, std::size_t n = 60) {
 double plant_command_deadline_ms() {
   return 1e3 * config::load_node_parameters({kSource + "/config/plant.yaml"}, "/plant")
                    .required<double>("command_deadline_s");
-}
-
-/// A command deadline miss is a fault of vtt unless the machine explains it: this VM sometimes
-/// stops a CPU for 15-100 ms (measured by vtt_bench_latency's stall probe). When the plant's own
-/// loop woke up later than the deadline, the plant was not running either, and no tracker could
-/// have been heard in time; the run must still be safe (checked on its own) and is reported.
-bool misses_explained_by_machine(const RunSummary& s, double deadline_ms) {
-  return s.plant_max_pose_lateness_ms >= deadline_ms;
 }
 
 class DemoRun : public ::testing::TestWithParam<Mix> {};
@@ -98,27 +90,15 @@ TEST_P(DemoRun, ReachesTheGoalInsideTheTubeWithoutDeadlineMisses) {
   EXPECT_GT(s.truth_samples, 100u) << context;
   EXPECT_EQ(s.truth_outside, 0u) << "first exit at " << s.first_outside_s << " s\n" << context;
   EXPECT_TRUE(s.always_inside_tube) << context;
+  // The timing rule (../timing_rule.hpp): a nominal run fails on a command deadline miss unless
+  // the plant itself stalled longer than the deadline, and on every refusal but timing ones.
   const double deadline_ms = plant_command_deadline_ms();
   RecordProperty("command_deadline_misses", std::to_string(s.command_deadline_misses));
   RecordProperty("plant_max_pose_lateness_ms", std::to_string(s.plant_max_pose_lateness_ms));
-  if (misses_explained_by_machine(s, deadline_ms)) {
-    std::cout << "[ NOTE     ] " << s.command_deadline_misses
-              << " command deadline misses while the"
-              << " plant itself stalled " << s.plant_max_pose_lateness_ms << " ms (deadline "
-              << deadline_ms << " ms): the machine's, not failed on\n";
-  } else {
-    EXPECT_EQ(s.command_deadline_misses, 0u)
-        << "the plant's worst stall was " << s.plant_max_pose_lateness_ms << " ms, under the "
-        << deadline_ms << " ms deadline\n"
-        << context;
-  }
-  // Refusals that would mean a bug (the tracker sent something it must not). Late or expired
-  // commands are the machine's timing and are reported in summary.json, not failed on.
-  for (const auto& [reason, n] : s.refused_by_reason) {
-    if (reason != "late" && reason != "expired") {
-      EXPECT_EQ(n, 0u) << reason << "\n" << context;
-    }
-  }
+  ::vtt::testing::expect_deadline_misses_explained(
+      s.command_deadline_misses, s.plant_max_pose_lateness_ms, deadline_ms, context);
+  RecordProperty("timing_refusals",
+                 ::vtt::testing::expect_only_timing_refusals(s.refused_by_reason, context));
   EXPECT_GT(s.commands_accepted, 10u) << context;
   EXPECT_EQ(launch::testing::count_of(launch.err(), "SIGTERM"), 0) << "a node needed SIGTERM\n"
                                                                    << context;

@@ -36,7 +36,7 @@ foreach(case IN LISTS faults_cases)
   list(GET fields 1 filter)
   list(GET fields 2 speed)
   add_test(NAME vtt_faults_${name} COMMAND vtt_faults_test --gtest_filter=${filter})
-  set(labels integration dds faults ${speed})
+  set(labels integration dds faults timing ${speed})
   set_tests_properties(vtt_faults_${name} PROPERTIES LABELS "${labels}"
                        TIMEOUT 300 RESOURCE_LOCK vtt_control_loop)
 endforeach()

@@ -7,7 +7,6 @@
 #include <thread>
 
 #include "demo_monitor/run_summary.hpp"
-#include "plant/plant_topics.hpp"
 #include "plant/ros_time.hpp"
 #include "truth_motion.hpp"
 
@@ -126,17 +125,6 @@ std::string FaultRun::context() const {
   const demo::RunSummary s = demo::summarize(monitor_.snapshot());
   return demo::to_text(s) + "\n--- launcher stderr (tail) ---\n" + tail(launch_.err(), 60) +
          "\n--- launcher stdout (tail) ---\n" + tail(launch_.out(), 40);
-}
-
-std::vector<std::pair<std::string, std::uint64_t>> refusals(const msg::DiagnosticStatus& plant) {
-  const std::string prefix(plant_node::status_key::kRefusedPrefix);
-  std::vector<std::pair<std::string, std::uint64_t>> out;
-  for (const msg::KeyValue& kv : plant.values) {
-    if (kv.key.rfind(prefix, 0) != 0) continue;
-    const std::uint64_t n = count_in(plant, kv.key);
-    if (n > 0) out.emplace_back(kv.key.substr(prefix.size()), n);
-  }
-  return out;
 }
 
 std::int64_t now_ns() { return plant_node::wall_clock_ns(); }

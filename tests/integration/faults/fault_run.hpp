@@ -72,10 +72,6 @@ class FaultRun {
   launch::testing::LauncherProcess launch_;
 };
 
-/// The plant's refusals by reason ("late", "old_sequence", ...: plant_topics.hpp refused.*),
-/// only those with a count > 0.
-std::vector<std::pair<std::string, std::uint64_t>> refusals(const msg::DiagnosticStatus& plant);
-
 /// The system clock (ROS time, the ground truth's stamps) now [ns].
 std::int64_t now_ns();
 /// Seconds between two stamps.

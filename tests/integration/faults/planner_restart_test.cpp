@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "../timing_rule.hpp"
 #include "demo_monitor/run_summary.hpp"
 #include "demo_monitor/tube_containment.hpp"
 #include "fault_run.hpp"
@@ -106,17 +107,15 @@ TEST(PlannerRestarted, TrackerKeepsOneConsistentTube) {
       checked);
   RecordProperty("switched", switched ? "true" : "false");
   // The plant checks commands against the tube too: no command may fail that check while the
-  // two processes switch (refusals for timing only, as in the demo tests). "cancelled" is timing
-  // too: only a command deadline miss (a stall of the machine: this VM stops a CPU for 60-100 ms
-  // every few minutes) makes the plant brake and cancel the commands already in flight.
+  // two processes switch. Refusals for timing, and command deadline misses (the new planner's
+  // search shares the two cores with the control loop), are reported (../timing_rule.hpp).
   const auto plant = run.probe().last_status("plant");
   ASSERT_TRUE(plant.has_value());
-  for (const auto& [reason, n] : refusals(*plant)) {
-    EXPECT_TRUE(reason == "late" || reason == "expired" || reason == "cancelled")
-        << reason << " " << n << "\n"
-        << run.context();
-  }
+  ::vtt::testing::expect_only_timing_refusals(::vtt::testing::refusal_counts(plant->values),
+                                              run.context());
   const demo::RunSummary s = demo::summarize(run.monitor().snapshot());
+  ::vtt::testing::report_deadline_misses(s.command_deadline_misses, s.plant_max_pose_lateness_ms,
+                                         "planner restart");
   EXPECT_EQ(status, 0) << run.context();
   EXPECT_TRUE(s.goal_reached) << run.context();
 }

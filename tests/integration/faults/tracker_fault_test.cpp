@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <set>
 
+#include "../timing_rule.hpp"
 #include "demo_monitor/run_summary.hpp"
 #include "fault_run.hpp"
 #include "plant/plant_topics.hpp"
@@ -27,9 +27,6 @@ constexpr double kPosePeriodS = 0.02;
 constexpr double kLoadMarginS = 0.15;
 constexpr double kStopBoundS = kCommandDeadlineS + kPosePeriodS + kLoadMarginS;
 constexpr double kMovingSpeed = 0.05;  // m/s: the robot was really moving before the fault
-// Refusals for a command's timing: the machine's (a late delivery) or a fault's (a command
-// computed before the plant's safe stop). Any other refusal would mean a wrong command.
-const std::set<std::string> kTimingRefusals = {"late", "expired", "cancelled"};
 
 void record(const char* key, double value) {
   char text[32];
@@ -103,9 +100,10 @@ TEST_P(TrackerKilled, PlantStopsInsideTheTubeAndTheRespawnedTrackerReachesTheGoa
   ASSERT_TRUE(plant.has_value());
   EXPECT_GE(count_in(*plant, std::string(plant_node::status_key::kSafeStops)), 1u);
   EXPECT_GE(count_in(*plant, std::string(plant_node::status_key::kResumes)), 1u);
-  for (const auto& [reason, n] : refusals(*plant)) {
-    EXPECT_EQ(kTimingRefusals.count(reason), 1u) << reason << " " << n << "\n" << run.context();
-  }
+  // Commands computed before the plant's safe stop are refused for their timing (late, expired,
+  // cancelled: ../timing_rule.hpp); any other refusal would mean a wrong command.
+  ::vtt::testing::expect_only_timing_refusals(::vtt::testing::refusal_counts(plant->values),
+                                              run.context());
   expect_goal_inside_tube(run, status);
 }
 
@@ -166,11 +164,12 @@ TEST(TrackerStalled, SafeStopThenResumeAndStaleCommandsAreRefused) {
   EXPECT_GE(count_in(*plant, std::string(k::kSafeStops)), 1u);
   EXPECT_GE(count_in(*plant, std::string(k::kResumes)), 1u);
   // Stale commands of the tracker itself (computed before the stall, sent after it) are refused
-  // for their timing; nothing else may be refused.
-  for (const auto& [reason, n] : refusals(*plant)) {
-    EXPECT_TRUE(kTimingRefusals.count(reason) == 1 || reason == "old_sequence")
-        << reason << " " << n << "\n"
-        << run.context();
+  // for their timing; nothing but them and the replayed ones may be refused.
+  const ::vtt::testing::RefusalCounts refused_by_reason =
+      ::vtt::testing::refusal_counts(plant->values);
+  ::vtt::testing::expect_only_timing_refusals(refused_by_reason, run.context(),
+                                              {{"old_sequence", kStale}});
+  for (const auto& [reason, n] : refused_by_reason) {
     record(("refused_" + reason).c_str(), static_cast<double>(n));
   }
   expect_goal_inside_tube(run, status);

@@ -2,7 +2,7 @@
 vtt_add_test(vtt_plant_process_test
   SOURCES plant_process_test.cpp
   LIBS vtt::plant_node vtt_launch_test_support
-  LABELS integration dds TIMEOUT 240)
+  LABELS integration dds timing TIMEOUT 240)
 target_compile_definitions(vtt_plant_process_test PRIVATE
   VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VTT_PLANT_EXE="$<TARGET_FILE:vtt_plant_exe>")

@@ -7,12 +7,17 @@
 #include <signal.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include "../launch/launcher_process.hpp"
 #include "../launch/temp_dir.hpp"
+#include "../timing_rule.hpp"
 #include "domain_lease.hpp"
 #include "plant_peer.hpp"
 
@@ -22,6 +27,9 @@ namespace {
 using launch::testing::LauncherProcess;
 using launch::testing::TempDir;
 using Lease = ::vtt::testing::DomainLease;
+using ::vtt::testing::expect_deadline_misses_explained;
+using ::vtt::testing::expect_only_timing_refusals;
+using ::vtt::testing::refusal_counts;
 
 /// The plant tests' domains: 140-149, one per running test (domain_lease.hpp).
 constexpr int kFirstDomain = 140;
@@ -64,6 +72,40 @@ std::int64_t last_motion_ns(const std::vector<Truth>& t) {
   return last;
 }
 
+/// The plant's worst pose delay [ms]: how long the plant itself was kept off the CPU.
+double max_pose_lateness_ms(const PlantPeer& peer) {
+  return std::strtod(peer.value(std::string(status_key::kMaxPoseLateness)).c_str(), nullptr);
+}
+
+/// The plant's refusals for timing so far (../timing_rule.hpp).
+std::uint64_t timing_refusals(const PlantPeer& peer) {
+  std::uint64_t n = 0;
+  for (const std::string_view reason : ::vtt::testing::kTimingRefusals) {
+    n += peer.count(std::string(status_key::kRefusedPrefix) + std::string(reason));
+  }
+  return n;
+}
+
+/// Sends command(seq, v, 0, lead_ms, horizon_ms) until the plant accepts one: a command that a
+/// stall of the machine made late is timing (../timing_rule.hpp), reported, and a fresh one is
+/// sent; any other verdict ends it. The verdict is read from the plant's status (every 0.2 s).
+bool send_until_accepted(PlantPeer& peer, std::uint64_t& seq, double v, std::int64_t lead_ms,
+                         std::int64_t horizon_ms) {
+  constexpr int kTries = 5;
+  for (int k = 0; k < kTries; ++k) {
+    const std::uint64_t received = peer.count("commands_received");
+    const std::uint64_t timing = timing_refusals(peer);
+    peer.send(command(++seq, v, 0.0, lead_ms, horizon_ms));
+    if (!PlantPeer::wait_until([&] { return peer.count("commands_received") > received; }, 10)) {
+      return false;
+    }
+    if (peer.count("commands_accepted") > 0) return true;
+    if (timing_refusals(peer) == timing) return false;
+    std::cout << "[ TIMING   ] " << peer.value("last_refusal") << ": sent again" << std::endl;
+  }
+  return false;
+}
+
 /// Phase 1 of the refusal test: seven bad commands, each refused for its own reason, and the
 /// robot does not move.
 void send_only_bad_commands(PlantPeer& peer, std::uint64_t& seq, LauncherProcess& plant) {
@@ -92,9 +134,13 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   const char* vendor = GetParam();
   const Lease lease(kFirstDomain, kDomains);
   const int domain = lease.domain();
-  // A 300 ms deadline and commands sent every 50 ms, starting 150 ms ahead: generous enough that
-  // a loaded machine neither misses the deadline nor delivers a valid command late.
-  auto plant = start_plant(vendor, domain, {"command_deadline_s:=0.3", "max_run_time_s:=120.0"});
+  // A 300 ms deadline and commands sent every 50 ms, starting 150 ms ahead: a loaded machine
+  // neither misses the deadline nor delivers a valid command late unless it stalls that long
+  // (then the timing rule, ../timing_rule.hpp, reports it).
+  constexpr double kDeadlineMs = 300;
+  auto plant = start_plant(
+      vendor, domain,
+      {"command_deadline_s:=" + std::to_string(kDeadlineMs * 1e-3), "max_run_time_s:=120.0"});
   PlantPeer peer(dds::Vendor::kCycloneDds, domain, vendor_xml(), kSource + "/config/qos/vtt.yaml");
   peer.send_tube(open_tube());
   ASSERT_TRUE(PlantPeer::wait_until(
@@ -121,9 +167,13 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   ASSERT_TRUE(PlantPeer::wait_until(
       [&] { return peer.value("state") == "moving" || peer.count("safe_stops") > 0; }, 5));
   EXPECT_GE(peer.count("refused.old_sequence"), 1u);
-  EXPECT_EQ(peer.count("refused.late"), 2u);
+  // The two sent late, and a valid one only if the machine stalled 150 ms (the timing rule,
+  // ../timing_rule.hpp, judges every refusal at the end).
+  EXPECT_GE(peer.count("refused.late"), 2u);
   EXPECT_EQ(peer.count("refused.non_finite"), 3u);
-  EXPECT_EQ(peer.count("command_deadline_misses"), 0u) << peer.value("last_refusal");
+  expect_deadline_misses_explained(peer.count("command_deadline_misses"),
+                                   max_pose_lateness_ms(peer), kDeadlineMs,
+                                   peer.value("last_refusal"));
 
   // 3. Silence: the deadline is missed and the plant brakes at once, before the window of the
   // last command would have ended (sent at last_sent_ns, it ran until last_sent_ns + 450 ms).
@@ -148,6 +198,17 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("resumes") >= 1; }, 5))
       << peer.value("state") << " " << peer.value("last_refusal");
   EXPECT_GT(last_motion_ns(peer.truths()), stopped_ns);
+  // Nothing refused but what was sent to be refused, and timing (the first commands of step 4
+  // may fall in the window the brake cancelled).
+  const auto status = peer.status();
+  ASSERT_TRUE(status.has_value());
+  expect_only_timing_refusals(refusal_counts(status->values), plant->err(),
+                              {{"late", 2},
+                               {"expired", 1},
+                               {"out_of_bounds", 2},
+                               {"non_finite", 3},
+                               {"too_early", 1},
+                               {"old_sequence", 1}});
 
   // 5. SIGINT: a clean exit, promptly.
   plant->signal(SIGINT);
@@ -167,7 +228,8 @@ TEST(PlantProcess, StopsWhenTheOnlyCommandExpires) {
   peer.send_tube(open_tube());
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tube_plan_id") == 1; }, 30))
       << plant->err();
-  peer.send(command(1, 0.8, 0.0, 150, 400));
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(send_until_accepted(peer, seq, 0.8, 150, 400)) << peer.value("last_refusal");
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("safe_stops") == 1; }, 10))
       << plant->err();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -199,7 +261,8 @@ TEST_P(PlantTrackerGone, StopsAtOnceWhenTheTrackerGoesAway) {
   peer.send_tube(open_tube());
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tube_plan_id") == 1; }, 30))
       << plant->err();
-  peer.send(command(1, 0.5, 0.0, 100, 3000));
+  std::uint64_t seq = 0;
+  ASSERT_TRUE(send_until_accepted(peer, seq, 0.5, 100, 3000)) << peer.value("last_refusal");
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.value("state") == "moving"; }, 10));
   const std::int64_t dropped_ns = wall_clock_ns();
   peer.drop_command_writer();

@@ -15,6 +15,6 @@ add_dependencies(vtt_rogue_test vtt_demo)  # which depends on every node and vtt
 foreach(mix tubes_fastdds_commands_cyclonedds tubes_cyclonedds_commands_fastdds)
   add_test(NAME vtt_rogue_${mix}
     COMMAND vtt_rogue_test --gtest_filter=Vendors/RogueRun.*/${mix})
-  set_tests_properties(vtt_rogue_${mix} PROPERTIES LABELS "integration;dds;slow" TIMEOUT 300
-                                                   RESOURCE_LOCK vtt_control_loop)
+  set_tests_properties(vtt_rogue_${mix} PROPERTIES LABELS "integration;dds;slow;timing"
+                                                   TIMEOUT 300 RESOURCE_LOCK vtt_control_loop)
 endforeach()

@@ -18,6 +18,7 @@
 #include "../launch/temp_dir.hpp"
 #include "../plant/domain_lease.hpp"
 #include "../plant/plant_peer.hpp"
+#include "../timing_rule.hpp"
 #include "dds/messages/limits.hpp"
 #include "demo_monitor/tube_containment.hpp"
 #include "rogue_cases.hpp"
@@ -190,9 +191,10 @@ class RogueRun : public ::testing::TestWithParam<Mix> {
   /// Publishes every bad command; each must be refused by the plant. Commands are best effort
   /// (config/qos/vtt.yaml): a sample written before the plant's reader has matched this writer
   /// on its side is dropped, as a real tracker's would be, so a case is sent again (at most
-  /// kCommandTries times, 0.5 s apart) until the plant's counter for it moves.
+  /// kCommandTries times, 0.5 s apart) until the plant's counter for it moves. Adds to `sent`
+  /// how many were sent of each kind: at most that many refusals of the kind are the rogue's.
   void send_commands(RoguePeer& rogue, const SystemWatch& watch, LauncherProcess& launch,
-                     const msg::Command& old) {
+                     const msg::Command& old, ::vtt::testing::ProvokedRefusals& sent) {
     constexpr int kCommandTries = 10;
     ASSERT_TRUE(PlantPeer::wait_until([&] { return rogue.command_readers() >= 1; }, 30))
         << "the plant's command reader never matched the rogue writer";
@@ -203,6 +205,7 @@ class RogueRun : public ::testing::TestWithParam<Mix> {
       bool counted = false;
       for (int k = 0; k < kCommandTries && !counted; ++k) {
         rogue.send(c.make());
+        ++sent[c.kind];
         counted = PlantPeer::wait_until([&] { return watch.count("/plant", key) > before; }, 0.5);
       }
       EXPECT_TRUE(counted ||
@@ -276,7 +279,8 @@ TEST_P(RogueRun, EveryRogueMessageIsRefusedAndTheRobotStaysInTheRealTube) {
   const msg::Command old = watch.commands().at(3);  // superseded long ago
 
   // Commands first: the huge tube at the end of the tube cases stops the robot for a while.
-  send_commands(command_rogue, watch, launch, old);
+  ::vtt::testing::ProvokedRefusals rogue_commands;
+  send_commands(command_rogue, watch, launch, old, rogue_commands);
   send_tubes(tube_rogue, watch, launch, real);
 
   // Every process alive and still publishing, the tracker on the planner's plan.
@@ -294,6 +298,11 @@ TEST_P(RogueRun, EveryRogueMessageIsRefusedAndTheRobotStaysInTheRealTube) {
   EXPECT_EQ(status, 0) << tail(launch.err()) << "\n" << tail(launch.out());
   EXPECT_EQ(watch.value("/plant", plant_node::status_key::kGoalReached), "true");
   const std::size_t outside = truth_outside(watch, real);
+  // The real tracker's commands: refused only for timing (../timing_rule.hpp), the rogue's aside.
+  const auto plant = watch.status("/plant");
+  ASSERT_TRUE(plant.has_value());
+  ::vtt::testing::expect_only_timing_refusals(::vtt::testing::refusal_counts(plant->values),
+                                              tail(launch.err()), rogue_commands);
   std::cout << "[rogue] " << mix.name << ": " << watch.counts().truth << " ground-truth samples, "
             << outside << " outside the real tube; tracker refused "
             << watch.value("/tracker", tracker_node::intake_key::kRefused)

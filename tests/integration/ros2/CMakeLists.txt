@@ -41,7 +41,7 @@ if(TARGET vtt_ros AND TARGET vtt_planner AND TARGET vtt_tracker AND TARGET vtt_p
   vtt_add_test(ros2_nodes_test
     SOURCES ros2_nodes_test.cpp ros2_test_support.cpp
     LIBS vtt_dds_probe_test_support vtt::ros2 yaml-cpp
-    LABELS integration dds slow
+    LABELS integration dds slow timing
     TIMEOUT 600)
   target_compile_definitions(ros2_nodes_test PRIVATE
     VTT_ROS="$<TARGET_FILE:vtt_ros>" VTT_PLANNER_EXE="$<TARGET_FILE:vtt_planner>"

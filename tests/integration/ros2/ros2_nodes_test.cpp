@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../plant/domain_lease.hpp"
+#include "../timing_rule.hpp"
 #include "ros2/type_hash.hpp"
 #include "ros2_test_support.hpp"
 
@@ -432,6 +433,11 @@ TEST(Ros2NodesNamespaceTest, TwoRobotsOnOneDomainStayInTheirNamespaces) {
     const auto planner = statuses.find(r.ns + "/planner");
     ASSERT_NE(planner, statuses.end()) << "no status of " << r.ns << "/planner";
     EXPECT_EQ(s.at("tube_plan_id"), planner->second.at("plan_id")) << plant;
+    // Six processes on two cores: refusals and deadline misses for timing are reported only
+    // (../timing_rule.hpp); a refusal for any other reason is a wrong command.
+    testing::expect_only_timing_refusals(testing::refusal_counts(s), plant);
+    testing::report_deadline_misses(std::stoull(s.at("command_deadline_misses")),
+                                    std::stod(s.at("max_pose_lateness_ms")), plant);
     std::cout << plant << ": " << s.at("commands_accepted") << " commands accepted, "
               << s.at("commands_refused") << " refused, " << s.at("commands_received")
               << " received\n";
