@@ -279,7 +279,7 @@ void PlantController::on_silence(Silence cause, std::int64_t now_ns) {
 
 StateBox PlantController::measure() {
   ++counters_.poses;
-  StateBox enclosure = sensor_.measure(plant_.state());
+  StateBox enclosure = sensor_.measure(plant_.true_state());
   pose_ = enclosure;
   pose_ns_ = time_ns_;
   const bool idle = !commanded_at(time_ns_) && next_change_after(time_ns_) == kNever;

@@ -102,7 +102,7 @@ class PlantController {
   StateBox measure();
 
   const ControllerSettings& settings() const { return settings_; }
-  const Eigen::Vector3d& true_state() const { return plant_.state(); }
+  Eigen::Vector3d true_state() const { return plant_.state(); }
   std::int64_t time_ns() const { return time_ns_; }
   /// A command (moving or stop) is in force now.
   bool commanded() const { return commanded_at(time_ns_); }

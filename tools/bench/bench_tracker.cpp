@@ -11,10 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "config/parameter_file.hpp"
 #include "core/planning/box_rrt.hpp"
 #include "core/plant/closed_loop.hpp"
 #include "core/tracking/scenario_settings.hpp"
 #include "scenario/scenario_loader.hpp"
+#include "tracker/node_settings.hpp"
 
 namespace {
 
@@ -22,9 +24,13 @@ constexpr const char* kUsage = R"(usage: vtt_bench_tracker [options]
 
 Plans the scenario's tube (box-RRT, the scenario's own seed and iteration budget), then runs the
 tracker in closed loop against the simulated Dubins car (in process, no DDS) from start states
-drawn in the scenario's start box, with the settings of the closed-loop test (control period
-20 ms, horizon 0.1 s, fixed 20 ms integration steps of Taylor order 5 / Taylor-model order 2,
-disturbances at the declared bounds switched adversarially every 5 ms). Every control cycle is
+drawn in the scenario's start box, with the tracker PROCESS's settings: config/tracker.yaml read
+as vtt_tracker reads it (control period 20 ms, horizon 0.1 s, fixed 20 ms integration steps of
+Taylor order 5 / Taylor-model order 2, the uncertain prefix and its model monitor, the unknown
+command after the start), the plant's worst case: disturbances at the declared bounds switched at
+random times (5 ms mean) to the corner pushing away from the tube box centre, the truth on a
+corner of every pose box.
+The in-process setting (exact prefix, the closed-loop tests') is timed beside it. Every cycle is
 timed with steady_clock: prefix integration, tube lookup, spline, feedback, the validated check
 of the command and of every fallback tried; wall clock and thread CPU time (the machine is shared:
 CPU time is immune to preemption). Prints the median, p99 and max over all cycles of all runs, and
@@ -40,6 +46,7 @@ options:
                    "baseline": {interval Taylor: same fields}, "p99_ratio", "median_ratio",
                    "cpu_p99_ratio", "cpu_median_ratio", "integrator_defaults": {...}}
   --runs N         closed-loop runs (default 5)
+  --params FILE    tracker parameter file (default config/tracker.yaml in the source tree)
   --scenario FILE  scenario YAML (default config/scenarios/reference.yaml in the source tree)
   --no-baseline    skip the baseline runs
   -h, --help       this text
@@ -50,6 +57,7 @@ struct Options {
   bool baseline = true;
   int runs = 5;
   std::string scenario = std::string(VTT_SOURCE_DIR) + "/config/scenarios/reference.yaml";
+  std::string params = std::string(VTT_SOURCE_DIR) + "/config/tracker.yaml";
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
@@ -112,7 +120,7 @@ Timing run(const vtt::Scenario& sc, const vtt::Tube& tube, const vtt::tracking::
   Timing t;
   for (int i = 0; i < runs; ++i) {
     vtt::plant::ClosedLoopSettings cs;
-    cs.mode = vtt::plant::DisturbanceMode::kAdversarial;
+    cs.mode = vtt::plant::DisturbanceMode::kWorstCase;  // the plant's default, corner sensor
     cs.disturbance = {sc.disturbance.dv, sc.disturbance.du};
     cs.sensor = {sc.sensor.x, sc.sensor.y, sc.sensor.theta};
     cs.seed = 7 + static_cast<std::uint64_t>(i);
@@ -169,11 +177,24 @@ int main(int argc, char** argv) {
               << "': " << plan.message << "\n";
     return 1;
   }
+  // The process's settings, read as vtt_tracker reads them (its parameter file, then the
+  // scenario's bounds); the in-process setting of the closed-loop tests beside it.
   vtt::tracking::TrackerSettings ts;
+  try {
+    ts = vtt::tracker_node::node_settings_from(
+             vtt::config::load_node_parameters({o.params}, "/tracker"))
+             .tracker;
+  } catch (const std::exception& e) {
+    std::cerr << "vtt_bench_tracker: " << e.what() << "\n";
+    return 2;
+  }
   vtt::tracking::apply_scenario(sc, ts);
+  vtt::tracking::TrackerSettings in_process;
+  vtt::tracking::apply_scenario(sc, in_process);
   if (!o.json)
     std::fprintf(stderr, "tube: %zu boxes; %d runs...\n", plan.tube.boxes.size(), o.runs);
   const Timing ours = run(sc, plan.tube, ts, o.runs);
+  const Timing exact = run(sc, plan.tube, in_process, o.runs);
   // Baselines, same runs: the naive integration setting (plain interval Taylor series, no Taylor
   // models: max_tm_variables = 0) and the integrator's defaults (adaptive, order 12, TM order 3).
   Timing base, defaults;
@@ -189,11 +210,14 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"cycles\": %zu, \"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f, "
         "\"fallbacks\": %s, \"by_level\": %s, \"arrived\": %d, \"runs\": %d, \"exits\": %llu, "
-        "\"cpu\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f}",
+        "\"cpu\": {\"median_us\": %.2f, \"p99_us\": %.2f, \"max_us\": %.2f}, \"settings\": "
+        "\"the tracker process's (%s)\", \"in_process\": {\"median_us\": %.2f, \"p99_us\": %.2f, "
+        "\"max_us\": %.2f, \"cpu\": {\"median_us\": %.2f, \"p99_us\": %.2f}}",
         ours.cycles, ours.median_us, ours.p99_us, ours.max_us, list(c.validation_failures).c_str(),
         list(c.commands_by_level).c_str(), ours.arrived, o.runs,
         static_cast<unsigned long long>(ours.exits), ours.cpu.median_us, ours.cpu.p99_us,
-        ours.cpu.max_us);
+        ours.cpu.max_us, o.params.c_str(), exact.median_us, exact.p99_us, exact.max_us,
+        exact.cpu.median_us, exact.cpu.p99_us);
     if (o.baseline) {
       std::printf(
           ", \"baseline\": {\"name\": \"interval Taylor, no Taylor models\", \"cycles\": %zu, "
@@ -223,7 +247,9 @@ int main(int argc, char** argv) {
                 t.median_us, t.p99_us, t.max_us, t.cpu.median_us, t.cpu.p99_us, t.cpu.max_us,
                 t.arrived, o.runs);
   };
-  row("tracker (closed-loop test)", ours);
+  std::printf("settings: the tracker process's (%s); headline: wall-clock p99\n", o.params.c_str());
+  row("tracker (process settings)", ours);
+  row("in process (exact prefix)", exact);
   if (o.baseline) {
     row("baseline: interval Taylor", base);
     row("integrator defaults", defaults);

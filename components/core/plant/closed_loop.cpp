@@ -90,7 +90,7 @@ ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube
     return -tube_margin(tube, x, dims, adversary_hint);  // the adversary wants a small margin
   });
   DubinsPlant plant(x0, std::move(dist));
-  PoseSensor sensor(cs.sensor, cs.seed * 2 + 2);
+  PoseSensor sensor(cs.sensor, cs.seed * 2 + 2, cs.sensor_mode);
   ClosedLoopResult r;
   r.min_margin = 1e300;
   std::size_t hint = 0;
@@ -114,7 +114,7 @@ ClosedLoopResult run_closed_loop(const tracking::TrackerSettings& ts, const Tube
     const std::int64_t t_ns = k * period_ns;
     const double t = approx_seconds(t_ns);
     if (t > cs.max_time_s || (stop_until_ns >= 0 && t_ns >= stop_until_ns)) break;
-    const StateBox pose = sensor.measure(plant.state());
+    const StateBox pose = sensor.measure(plant.true_state());
     const double cpu_begin = cs.time_cycles ? thread_cpu_us() : 0.0;
     const auto t_begin = std::chrono::steady_clock::now();
     const tracking::CycleReport rep = tracker.cycle(pose, t_ns, t_ns + period_ns);

@@ -22,8 +22,11 @@ struct ClosedLoopSettings {
   double max_time_s = 120.0;  ///< give up after this simulated time
   double grid_s = 1e-3;       ///< fine grid of the tube check [s]
   SensorBounds sensor;
+  /// The truth exactly on a corner of every pose box by default (the worst case; issue 13).
+  SensorMode sensor_mode = SensorMode::kCorner;
   DisturbanceBounds disturbance;
-  DisturbanceMode mode = DisturbanceMode::kUniform;
+  /// At the bounds, switching at random times, pushing away from the tube box centre.
+  DisturbanceMode mode = DisturbanceMode::kWorstCase;
   double switch_period_s = 0.005;
   std::uint64_t seed = 1;
   tracking::CoverDims check_dims = tracking::CoverDims::kPose;  ///< what "in the tube" means

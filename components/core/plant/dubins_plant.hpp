@@ -15,6 +15,7 @@
 /// - while any other command is in force the applied controls are v (1 + d), u + e with the
 ///   DisturbanceSource's (d, e), redrawn every switching period.
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -34,6 +35,9 @@ struct PlantCommand {
 
 class DubinsPlant {
  public:
+  /// The true state in long double: the simulation adds no rounding that a validated
+  /// enclosure (double, outward rounded) could resolve.
+  using TrueState = Eigen::Matrix<long double, 3, 1>;
   /// Called at every grid point and segment end while advancing: (time [s], true state).
   using Observer = std::function<void(double, const Eigen::Vector3d&)>;
 
@@ -42,37 +46,47 @@ class DubinsPlant {
 
   /// Schedules a command; false (and ignored) if its start is before the plant's time, or it is
   /// not finite, or horizon <= 0. Supersedes scheduled commands that start at or after it.
+  /// Times are taken to the nearest nanosecond: the plant's clock is integer ns, so every
+  /// duration it simulates is exact (a time given as approx_seconds(ns) is that ns exactly).
   bool submit(const PlantCommand& command);
 
   /// Brakes now: every command in force or scheduled is dropped, the car holds its pose from
   /// time() on until a command submitted later starts.
   void brake() noexcept { schedule_.clear(); }
 
-  /// Integrates the true state up to t_s >= time(). If `observer` is set it is called at every
-  /// multiple of grid_s > 0 inside the interval and at every control/disturbance switch, so a
-  /// test sees the continuous-time trajectory on a fine grid.
+  /// Integrates the true state up to t_s >= time() (to the nearest ns). If `observer` is set it
+  /// is called at every multiple of grid_s > 0 inside the interval and at every
+  /// control/disturbance switch, so a test sees the continuous-time trajectory on a fine grid.
   void advance_to(double t_s, const Observer& observer = {}, double grid_s = 1e-3);
 
-  const Eigen::Vector3d& state() const noexcept { return state_; }
-  double time() const noexcept { return time_; }
+  /// The true state rounded to double (what a test or a picture needs).
+  Eigen::Vector3d state() const { return state_.cast<double>(); }
+  /// The true state itself (what the pose sensor encloses).
+  const TrueState& true_state() const noexcept { return state_; }
+  double time() const noexcept;
+  std::int64_t time_ns() const noexcept { return time_ns_; }
   /// The command in force at time(), if any (none: braked).
   std::optional<PlantCommand> command_in_force() const;
   /// The disturbance source (e.g. to install an adversary).
   DisturbanceSource& disturbance() noexcept { return disturbance_; }
 
  private:
+  struct Scheduled {
+    double v, u;
+    std::int64_t start_ns, end_ns;
+  };
   /// Index in schedule_ of the command in force at t, or -1.
-  int in_force_at(double t) const;
-  /// The next time after t at which the control changes (a start or an expiry), or +inf.
-  double next_control_event(double t) const;
+  int in_force_at(std::int64_t t) const;
+  /// The next time after t at which the control changes (a start or an expiry), or never.
+  std::int64_t next_control_event(std::int64_t t) const;
   void drop_finished();
 
-  Eigen::Vector3d state_;
-  double time_;
+  TrueState state_;
+  std::int64_t time_ns_;
   DisturbanceSource disturbance_;
   Disturbance current_{};
-  double next_switch_;
-  std::vector<PlantCommand> schedule_;  // sorted by start
+  std::int64_t next_switch_ns_;
+  std::vector<Scheduled> schedule_;  // sorted by start
 };
 
 }  // namespace vtt::plant

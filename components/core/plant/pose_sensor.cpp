@@ -29,26 +29,47 @@ PoseSensor::PoseSensor(SensorBounds bounds, std::uint64_t seed, SensorMode mode)
   }
 }
 
+namespace {
+
+/// The largest double <= x and the smallest double >= x.
+double down(long double x) {
+  const auto d = static_cast<double>(x);
+  return static_cast<long double>(d) > x ? std::nextafter(d, -HUGE_VAL) : d;
+}
+double up(long double x) {
+  const auto d = static_cast<double>(x);
+  return static_cast<long double>(d) < x ? std::nextafter(d, HUGE_VAL) : d;
+}
+
+}  // namespace
+
 StateBox PoseSensor::measure(const Eigen::Vector3d& truth) {
+  return measure(Eigen::Matrix<long double, 3, 1>(truth.cast<long double>()));
+}
+
+StateBox PoseSensor::measure(const Eigen::Matrix<long double, 3, 1>& truth) {
   const std::array<double, 3> h = {bounds_.hx, bounds_.hy, bounds_.htheta};
   StateBox box;
   for (int i = 0; i < 3; ++i) {
+    const long double t = truth[i];
     if (mode_ == SensorMode::kCorner) {
-      // truth + [0, 2h] or truth + [-2h, 0]: the bound at the truth is exact (adding 0), the
-      // other rounded outward; 2h is exact.
+      // [down(t), down(t) + 2h] or [up(t) - 2h, up(t)]: the bound at the truth is the double at
+      // (or next to) it, the other rounded outward; 2h is exact.
       const double w = 2.0 * h[i];
-      box(i) = Interval(truth[i]) + ((engine_() & 1U) != 0 ? Interval(0.0, w) : Interval(-w, 0.0));
+      box(i) = (engine_() & 1U) != 0 ? Interval(down(t)) + Interval(0.0, w)
+                                     : Interval(up(t)) + Interval(-w, 0.0);
     } else {
       const double u01 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;  // [0, 1)
       // Offset strictly inside (-h, h): the 1 - 1e-9 factor keeps the centre's rounding error
       // from pushing the truth outside.
       const double offset = (2.0 * u01 - 1.0) * h[i] * (1.0 - 1e-9);
-      box(i) = Interval(truth[i] + offset) + Interval(-h[i], h[i]);  // outward rounded
+      box(i) = Interval(static_cast<double>(t + offset)) + Interval(-h[i], h[i]);  // outward
     }
-    if (!box(i).contains(truth[i])) {
+    if (!(box(i).lower() <= t && t <= box(i).upper())) {
       // Cannot happen (see above); a box that misses the truth would be a lie.
       std::ostringstream os;
-      os << "PoseSensor: enclosure " << box(i) << " misses the true value " << truth[i];
+      os.precision(21);
+      os << "PoseSensor: enclosure " << box(i) << " misses the true value " << t;
       throw std::logic_error(os.str());
     }
   }

@@ -40,6 +40,10 @@ class PoseSensor {
   /// hi exactly): offset uniformly (kUniform) or with `truth` a bound of every component
   /// (kCorner).
   StateBox measure(const Eigen::Vector3d& truth);
+  /// The same for a truth in long double (DubinsPlant::true_state()): in corner mode its
+  /// bounds are the doubles next to the truth on the outside (the truth is within one ulp of the
+  /// corner, never outside the box).
+  StateBox measure(const Eigen::Matrix<long double, 3, 1>& truth);
 
   const SensorBounds& bounds() const noexcept { return bounds_; }
   SensorMode mode() const noexcept { return mode_; }

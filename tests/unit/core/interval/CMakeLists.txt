@@ -1,5 +1,5 @@
 vtt_add_test(interval_basic_test
-  SOURCES interval_basic_test.cpp
+  SOURCES interval_basic_test.cpp duration_test.cpp
   LIBS vtt::core
   LABELS unit)
 

@@ -4,6 +4,7 @@ vtt_add_test(tracking_unit_test
     flat_feedback_test.cpp
     tube_cover_test.cpp
     command_validator_test.cpp
+    segment_duration_test.cpp
   LIBS vtt::tracking
   LABELS unit)
 

@@ -32,13 +32,14 @@ inline std::array<Eigen::Vector3d, 8> start_corners() {
   return c;
 }
 
-/// Uniform inside the bounds, random corners (always at the bounds), and the adversary (at the
-/// bounds, switching every 5 ms to the corner that pushes the robot towards the tube's boundary).
+/// The worst case (at the bounds, switching at random times, pushing away from the tube box
+/// centre: the plant's default), random corners (always at the bounds), the adversary (the
+/// corner that pushes towards the tube's boundary, every 5 ms) and uniform inside the bounds.
 inline plant::DisturbanceMode mode_for(int run) {
-  constexpr std::array<plant::DisturbanceMode, 3> kModes = {plant::DisturbanceMode::kUniform,
-                                                            plant::DisturbanceMode::kBangBang,
-                                                            plant::DisturbanceMode::kAdversarial};
-  return kModes[static_cast<std::size_t>(run % 3)];
+  constexpr std::array<plant::DisturbanceMode, 4> kModes = {
+      plant::DisturbanceMode::kWorstCase, plant::DisturbanceMode::kBangBang,
+      plant::DisturbanceMode::kAdversarial, plant::DisturbanceMode::kUniform};
+  return kModes[static_cast<std::size_t>(run % 4)];
 }
 
 /// Every run must reach the goal with zero exits from the tube on the fine grid.

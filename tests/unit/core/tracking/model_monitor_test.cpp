@@ -41,14 +41,13 @@ struct Beyond {
 
 class MonitorBeyondTheBound : public ::testing::TestWithParam<Beyond> {};
 
-TEST_P(MonitorBeyondTheBound, IsReportedOrHarmless) {
-  // At 5x pushing outward, and at 25x, the state goes where no declared disturbance can take
-  // it: the poses contradict the estimate, the tracker stops and halts. At 1.5x, and at 5x
-  // switching at random (which averages out), the poses stayed consistent with the declared
-  // model in these runs (the estimate is carried under the hull of every command that may be in
-  // force, the brake included, and no sound monitor can tell then): the run must then have done
-  // no harm, and the plant-side referee, which knows what it simulates, reports it as beyond the
-  // bounds (tests/integration).
+TEST_P(MonitorBeyondTheBound, IsReportedAndTheRunDoesNotArrive) {
+  // With the truth on a corner of every pose box (the plant's default sensor) the poses soon
+  // contradict the estimate at 1.5x, 5x and 25x, pushing outward or switching at random: the
+  // tracker reports the model violation, stops and halts, and the run does not arrive. (With
+  // offsets inside the box a 1.5x run can stay consistent with the declared model; no sound
+  // monitor can tell then, and the plant-side referee, which knows what it simulates, reports
+  // it: tests/integration.)
   const Beyond b = GetParam();
   const PolylineTubeSpec spec = corridor();
   const Tube tube = make_polyline_tube(spec);
@@ -60,25 +59,17 @@ TEST_P(MonitorBeyondTheBound, IsReportedOrHarmless) {
       run_closed_loop(process_settings(), tube, goal_at_end(spec, 0.25), {1.0, 1.0, 1.5707963}, cs);
   std::cout << b.scale << "x " << (b.mode == DisturbanceMode::kBangBang ? "switching" : "outward")
             << ": " << summary(r) << "\n";
-  const bool detectable =
-      b.scale >= 25.0 || (b.scale >= 5.0 && b.mode == DisturbanceMode::kAdversarial);
-  if (detectable) {
-    EXPECT_GT(r.counters.model_violations, 0U) << summary(r);
-    EXPECT_FALSE(r.arrived) << summary(r);
-  } else if (r.counters.model_violations == 0) {
-    EXPECT_EQ(r.exits, 0U) << summary(r);
-  } else {
-    EXPECT_FALSE(r.arrived) << summary(r);
-  }
+  EXPECT_GT(r.counters.model_violations, 0U) << summary(r);
+  EXPECT_FALSE(r.arrived) << summary(r);
 }
 
 INSTANTIATE_TEST_SUITE_P(DeployedSetting, MonitorBeyondTheBound,
                          ::testing::Values(Beyond{1.5, DisturbanceMode::kBangBang},
-                                           Beyond{1.5, DisturbanceMode::kAdversarial},
+                                           Beyond{1.5, DisturbanceMode::kWorstCase},
                                            Beyond{5.0, DisturbanceMode::kBangBang},
-                                           Beyond{5.0, DisturbanceMode::kAdversarial},
+                                           Beyond{5.0, DisturbanceMode::kWorstCase},
                                            Beyond{25.0, DisturbanceMode::kBangBang},
-                                           Beyond{25.0, DisturbanceMode::kAdversarial}),
+                                           Beyond{25.0, DisturbanceMode::kWorstCase}),
                          [](const auto& info) {
                            return std::to_string(static_cast<int>(info.param.scale * 10)) +
                                   "_tenths_" +
