@@ -13,6 +13,7 @@ namespace {
 // monitor does not link the tracker; missing keys read as 0.
 constexpr std::string_view kTrackerCommandsSent = "commands_sent";
 constexpr std::string_view kTrackerPoseDeadlineMisses = "pose_deadline_misses";
+constexpr std::string_view kTrackerModelViolations = "model_violations";
 constexpr std::string_view kTrackerLevelPrefix = "cycles_ending_at.";        // + level_0..4
 constexpr std::string_view kTrackerFailuresPrefix = "validation_failures.";  // + level_0..3
 constexpr std::string_view kPlannerPlanId = "plan_id";
@@ -62,6 +63,7 @@ NodeCounters node_counters(const RunRecord& record) {
     c.tracker_seen = true;
     c.commands_sent = status_count(*t, kTrackerCommandsSent);
     c.pose_deadline_misses = status_count(*t, kTrackerPoseDeadlineMisses);
+    c.model_violations = status_count(*t, kTrackerModelViolations);
     for (const msg::KeyValue& kv : t->values) {
       if (kv.key.starts_with(kTrackerLevelPrefix)) {
         c.fallbacks.emplace_back(kv.key.substr(kTrackerLevelPrefix.size()),

@@ -38,6 +38,8 @@ struct NodeCounters {
   bool tracker_seen = false;
   std::uint64_t commands_sent = 0;
   std::uint64_t pose_deadline_misses = 0;
+  /// Poses that contradicted the tracker's validated estimate (the declared model broken).
+  std::uint64_t model_violations = 0;
   /// Control cycles that ended at each fallback level ("level_0" nominal ... "level_3" safe stop,
   /// "level_4" nothing sent).
   std::vector<std::pair<std::string, std::uint64_t>> fallbacks;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "demo_monitor/node_status.hpp"
@@ -87,16 +88,32 @@ RunSummary summarize(const RunRecord& record) {
   s.disturbance_mode = c.disturbance_mode;
   s.applied_disturbance_scale = c.applied_disturbance_scale;
   s.sensor_mode = c.sensor_mode;
+  s.model_violations = c.model_violations;
   if (record.first_motion_ns != 0) {
     s.duration_s = static_cast<double>(record.last_truth_ns - record.first_motion_ns) * 1e-9;
   }
   return s;
 }
 
+namespace {
+
+/// The plant simulated beyond the declared disturbance bounds.
+bool beyond_bounds(const RunSummary& s) {
+  return std::strtod(s.applied_disturbance_scale.c_str(), nullptr) > 1.0;
+}
+
+}  // namespace
+
+bool RunSummary::assumption_violated() const {
+  return model_violations > 0 || beyond_bounds(*this);
+}
+
 std::string to_json(const RunSummary& s) {
   std::ostringstream os;
   os.precision(6);
   os << "{\n  \"success\": " << (s.success() ? "true" : "false")
+     << ",\n  \"assumption_violated\": " << (s.assumption_violated() ? "true" : "false")
+     << ",\n  \"model_violations\": " << s.model_violations
      << ",\n  \"goal_reached\": " << (s.goal_reached ? "true" : "false")
      << ",\n  \"always_inside_tube\": " << (s.always_inside_tube ? "true" : "false")
      << ",\n  \"truth_samples\": " << s.truth_samples
@@ -139,6 +156,16 @@ std::string to_text(const RunSummary& s) {
      << (s.always_inside_tube ? "inside the tube on every sample" : "NOT always inside the tube")
      << " (" << s.truth_samples - s.truth_outside << "/" << s.truth_samples
      << " ground-truth samples inside, smallest margin " << s.min_margin_m << " m)\n";
+  if (s.assumption_violated()) {
+    os << "  ASSUMPTION VIOLATED: the run is outside what the proof assumes (";
+    if (s.model_violations > 0)
+      os << s.model_violations << " model violation(s) seen by the tracker";
+    if (s.model_violations > 0 && beyond_bounds(s)) os << "; ";
+    if (beyond_bounds(s)) {
+      os << "the plant simulated " << s.applied_disturbance_scale << "x the declared disturbance";
+    }
+    os << ")\n";
+  }
   os << "  tube: " << s.tube_boxes << " boxes, plan " << s.plan_id << "; robot time "
      << s.duration_s << " s, wall time " << s.wall_time_s << " s\n";
   os << "  commands: sent " << s.commands_sent << ", accepted " << s.commands_accepted

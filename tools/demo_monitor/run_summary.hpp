@@ -43,10 +43,19 @@ struct RunSummary {
   std::string applied_disturbance_scale;
   std::string sensor_mode;
 
-  /// The demo's success rule: goal reached, always inside the tube, and (when the monitor ran
-  /// the launch) a clean launch.
+  /// Poses the tracker found to contradict the declared model (its status model_violations).
+  std::uint64_t model_violations = 0;
+
+  /// A run outside what the proof assumes: the tracker saw the model broken, or the plant says
+  /// it simulated beyond the declared disturbance bounds (applied_disturbance_scale > 1). Such a
+  /// run proves nothing, whatever its outcome.
+  bool assumption_violated() const;
+
+  /// The demo's success rule: goal reached, always inside the tube, no violated assumption, and
+  /// (when the monitor ran the launch) a clean launch.
   bool success() const {
-    return goal_reached && always_inside_tube && (launcher_exit == 0 || launcher_exit == -1);
+    return goal_reached && always_inside_tube && !assumption_violated() &&
+           (launcher_exit == 0 || launcher_exit == -1);
   }
 };
 

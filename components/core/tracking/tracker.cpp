@@ -290,6 +290,7 @@ void Tracker::halt_on_model_violation(const StateBox& pose, std::int64_t t_p, st
   if (validate_prefix(pose, t_p, t_s, e)) {
     try_command(e, t_s, 0.0, 0.0, stop_ns_, locator_.current(), FallbackLevel::kSafeStop, report);
   }
+  halt_reason_ = report.reason;
   report.status = CycleStatus::kModelViolation;
   record(report);
 }
@@ -337,6 +338,7 @@ CycleReport Tracker::cycle(const StateBox& pose, std::int64_t pose_ns, std::int6
   CycleReport report;
   if (arrived_ || halted_) {
     report.status = arrived_ ? CycleStatus::kFinished : CycleStatus::kHalted;
+    report.reason = halt_reason_;  // the model violation that halted it, or empty
     return report;
   }
   if (!unknown_until_ns_) {

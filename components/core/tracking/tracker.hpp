@@ -209,6 +209,7 @@ class Tracker {
   std::uint64_t next_seq_ = 1;
   bool arrived_ = false;
   bool halted_ = false;
+  std::string halt_reason_;
 };
 
 }  // namespace vtt::tracking

@@ -13,7 +13,8 @@ add_executable(vtt_faults_test
   tracker_fault_test.cpp
   planner_restart_test.cpp
   plant_fault_test.cpp
-  shutdown_test.cpp)
+  shutdown_test.cpp
+  assumption_test.cpp)
 target_link_libraries(vtt_faults_test PRIVATE vtt::warnings GTest::gtest_main vtt::demo_monitor
                                               vtt::tracker_node vtt_launch_test_support)
 target_compile_definitions(vtt_faults_test PRIVATE
@@ -29,7 +30,10 @@ set(faults_cases
   "restart_planner|PlannerRestarted.*|slow"
   "kill_plant|PlantKilled.*|"
   "shutdown_mixed|Vendors/Shutdown.*/mixed|"
-  "shutdown_fastdds|Vendors/Shutdown.*/fastdds|")
+  "shutdown_fastdds|Vendors/Shutdown.*/fastdds|"
+  "assumption_outward_5x|Bounds/AssumptionViolated.*/outward_5x_mixed|"
+  "assumption_switching_25x|Bounds/AssumptionViolated.*/switching_25x_inverse|"
+  "assumption_outward_1_5x|Bounds/AssumptionViolated.*/outward_1_5x_inverse|")
 foreach(case IN LISTS faults_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)

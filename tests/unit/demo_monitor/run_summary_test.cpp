@@ -94,6 +94,37 @@ TEST(Summarize, PassesARunInsideTheTubeThatReachedTheGoal) {
   }
 }
 
+TEST(Summarize, AViolatedAssumptionIsNeverASuccess) {
+  // A run that reached the goal inside the tube proves nothing when the plant simulated beyond
+  // the declared bounds, or when the tracker saw the declared model broken.
+  const std::vector<TruthSample> inside = {
+      {0, 0.5, 0.5, 0}, {10'000'000, 1.0, 0.5, 0.1}, {20'000'000, 3.0, 0.5, 0.1}};
+  namespace k = plant_node::status_key;
+  for (const char* scale : {"1", "1.5", "25"}) {
+    RunRecord r = record_with(inside);
+    r.status["/plant"].values.push_back({std::string(k::kAppliedDisturbanceScale), scale});
+    const RunSummary s = summarize(r);
+    const bool beyond = std::string(scale) != "1";
+    EXPECT_EQ(s.assumption_violated(), beyond) << scale;
+    EXPECT_EQ(s.success(), !beyond) << scale;
+    EXPECT_EQ(to_text(s).find("ASSUMPTION VIOLATED") != std::string::npos, beyond) << to_text(s);
+    EXPECT_NE(to_json(s).find(beyond ? "\"assumption_violated\": true"
+                                     : "\"assumption_violated\": false"),
+              std::string::npos);
+  }
+  RunRecord r = record_with(inside);
+  msg::DiagnosticStatus tracker;
+  tracker.name = "/tracker";
+  tracker.values = {{"model_violations", "1"}};
+  r.status["/tracker"] = tracker;
+  const RunSummary s = summarize(r);
+  EXPECT_EQ(s.model_violations, 1u);
+  EXPECT_TRUE(s.assumption_violated());
+  EXPECT_FALSE(s.success());
+  EXPECT_NE(to_text(s).find("1 model violation(s) seen by the tracker"), std::string::npos)
+      << to_text(s);
+}
+
 TEST(Summarize, FailsARunWithOneSampleOutsideTheTube) {
   const RunSummary s = summarize(
       record_with({{0, 0.5, 0.5, 0}, {10'000'000, 4.5, 0.5, 0}, {20'000'000, 3.0, 0.5, 0}}));

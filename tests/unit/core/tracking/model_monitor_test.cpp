@@ -70,11 +70,11 @@ INSTANTIATE_TEST_SUITE_P(DeployedSetting, MonitorBeyondTheBound,
                                            Beyond{5.0, DisturbanceMode::kWorstCase},
                                            Beyond{25.0, DisturbanceMode::kBangBang},
                                            Beyond{25.0, DisturbanceMode::kWorstCase}),
-                         [](const auto& info) {
-                           return std::to_string(static_cast<int>(info.param.scale * 10)) +
+                         [](const ::testing::TestParamInfo<Beyond>& p) {
+                           return std::to_string(static_cast<int>(p.param.scale * 10)) +
                                   "_tenths_" +
-                                  (info.param.mode == DisturbanceMode::kBangBang ? "switching"
-                                                                                 : "outward");
+                                  (p.param.mode == DisturbanceMode::kBangBang ? "switching"
+                                                                              : "outward");
                          });
 
 TEST(MonitorWithinTheBound, ReportsNothingFromEveryStartCorner) {
@@ -90,6 +90,26 @@ TEST(MonitorWithinTheBound, ReportsNothingFromEveryStartCorner) {
         run_closed_loop(process_settings(), tube, goal_at_end(spec, 0.25), x0, cs);
     test::expect_good_run(r, x0);
   }
+}
+
+TEST(MonitorWithinTheBound, ConsecutiveStopsInThePrefixHoldTheTruth) {
+  // A tube that ends before the goal: the tracker stops at its end and keeps sending validated
+  // stops, so every prefix is a run of stop commands (braked exactly, stop_model.hpp) under the
+  // worst turn-rate disturbance. The truth never leaves the tube and never contradicts the
+  // estimate.
+  PolylineTubeSpec spec;
+  spec.waypoints = {{1.0, 1.0}, {1.0, 3.0}};
+  const Tube tube = make_polyline_tube(spec);
+  StateBox goal;
+  goal << Interval(0.8, 1.2), Interval(5.0, 5.5), Interval::entire();
+  ClosedLoopSettings cs;
+  cs.max_time_s = 20.0;
+  const ClosedLoopResult r =
+      run_closed_loop(process_settings(), tube, goal, {1.0, 1.0, 1.5707963}, cs);
+  EXPECT_FALSE(r.arrived);
+  EXPECT_EQ(r.exits, 0U) << summary(r);
+  EXPECT_EQ(r.counters.model_violations, 0U) << summary(r);
+  EXPECT_GT(r.counters.commands_by_level[3], 50U) << summary(r);  // many consecutive stops
 }
 
 TEST(TrackerRestart, AnEarlierInstancesLongCommandIsInThePrefix) {
