@@ -65,7 +65,7 @@ bool CommandValidator::integrate(const StateBox& start, const Segment& segment) 
 }
 
 StateBox CommandValidator::end_box(const Segment& segment) const {
-  const StateBox at_upper = to_state(scratch_.final_box());
+  StateBox at_upper = to_state(scratch_.final_box());
   const double lo = segment.duration.lower();
   const IntegrationStep& last = scratch_.steps.back();
   if (lo == segment.duration.upper() || !(last.time.lower() <= lo)) return at_upper;
