@@ -66,14 +66,9 @@ TEST(FlatFeedback, TurnRateDividesByTheCompensatorState) {
   s.max_turn_rate = 10.0;
   s.max_speed = 2.0;
   const FlatFeedback fb(s);
-  FlatState x;
-  x.z = {0.0, 0.0};
-  x.theta = 0.0;
-  x.v = 0.5;
-  FlatReference r;
-  r.z = x.z;
-  r.dz = {0.5, 0.0};
-  r.ddz = {12.5, 0.3};  // omega = (12.5, 0.3): v' = 12.5, lateral 0.3
+  const FlatState x{{0.0, 0.0}, 0.0, 0.5};
+  // omega = (12.5, 0.3): v' = 12.5, lateral 0.3
+  const FlatReference r{x.z, {0.5, 0.0}, {12.5, 0.3}};
   const double period = 0.02;
   const Control c = fb.control(x, r, period);
   EXPECT_NEAR(c.v, 0.5 + 12.5 * period, 1e-12);
