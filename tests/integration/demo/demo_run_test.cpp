@@ -90,6 +90,11 @@ TEST_P(DemoRun, ReachesTheGoalInsideTheTubeWithoutDeadlineMisses) {
   EXPECT_GT(s.truth_samples, 100u) << context;
   EXPECT_EQ(s.truth_outside, 0u) << "first exit at " << s.first_outside_s << " s\n" << context;
   EXPECT_TRUE(s.always_inside_tube) << context;
+  // The worst case at the declared bounds (config/plant.yaml): nothing contradicts the model.
+  EXPECT_EQ(s.disturbance_mode, "worst_case") << context;
+  EXPECT_EQ(s.sensor_mode, "corner") << context;
+  EXPECT_EQ(s.model_violations, 0u) << context;
+  EXPECT_FALSE(s.assumption_violated()) << context;
   // The timing rule (../timing_rule.hpp): a nominal run fails on a command deadline miss unless
   // the plant itself stalled longer than the deadline, and on every refusal but timing ones.
   const double deadline_ms = plant_command_deadline_ms();

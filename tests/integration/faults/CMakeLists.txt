@@ -31,9 +31,7 @@ set(faults_cases
   "kill_plant|PlantKilled.*|"
   "shutdown_mixed|Vendors/Shutdown.*/mixed|"
   "shutdown_fastdds|Vendors/Shutdown.*/fastdds|"
-  "assumption_outward_5x|Bounds/AssumptionViolated.*/outward_5x_mixed|"
-  "assumption_switching_25x|Bounds/AssumptionViolated.*/switching_25x_inverse|"
-  "assumption_outward_1_5x|Bounds/AssumptionViolated.*/outward_1_5x_inverse|")
+  "assumption_beyond_the_bounds|Bounds/AssumptionViolated.*|")
 foreach(case IN LISTS faults_cases)
   string(REPLACE "|" ";" fields "${case}")
   list(GET fields 0 name)

@@ -76,9 +76,12 @@ TEST_P(AssumptionViolated, IsReportedAndTheRunIsNoSuccess) {
 
 INSTANTIATE_TEST_SUITE_P(
     Bounds, AssumptionViolated,
-    ::testing::Values(Beyond{"outward_5x_mixed", kMixed, "worst_case", "5"},
-                      Beyond{"switching_25x_inverse", kInverse, "bang_bang", "25"},
-                      Beyond{"outward_1_5x_inverse", kInverse, "worst_case", "1.5"}),
+    ::testing::Values(Beyond{"outward_1_5x_inverse", kInverse, "worst_case", "1.5"},
+                      Beyond{"switching_1_5x_mixed", kMixed, "bang_bang", "1.5"},
+                      Beyond{"outward_5x_mixed", kMixed, "worst_case", "5"},
+                      Beyond{"switching_5x_inverse", kInverse, "bang_bang", "5"},
+                      Beyond{"outward_25x_mixed", kMixed, "worst_case", "25"},
+                      Beyond{"switching_25x_inverse", kInverse, "bang_bang", "25"}),
     [](const ::testing::TestParamInfo<Beyond>& p) { return std::string(p.param.name); });
 
 }  // namespace
