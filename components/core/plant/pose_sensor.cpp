@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/interval/rounding.hpp"
+
 namespace vtt::plant {
 
 std::string_view to_string(SensorMode mode) {
@@ -34,11 +36,11 @@ namespace {
 /// The largest double <= x and the smallest double >= x.
 double down(long double x) {
   const auto d = static_cast<double>(x);
-  return static_cast<long double>(d) > x ? std::nextafter(d, -HUGE_VAL) : d;
+  return static_cast<long double>(d) > x ? rounding::next_down(d) : d;
 }
 double up(long double x) {
   const auto d = static_cast<double>(x);
-  return static_cast<long double>(d) < x ? std::nextafter(d, HUGE_VAL) : d;
+  return static_cast<long double>(d) < x ? rounding::next_up(d) : d;
 }
 
 }  // namespace

@@ -68,7 +68,16 @@ StateBox CommandValidator::end_box(const Segment& segment) const {
   StateBox at_upper = to_state(scratch_.final_box());
   const double lo = segment.duration.lower();
   const IntegrationStep& last = scratch_.steps.back();
-  if (lo == segment.duration.upper() || !(last.time.lower() <= lo)) return at_upper;
+  if (lo == segment.duration.upper()) return at_upper;
+  if (!(last.time.lower() <= lo)) {
+    // The last step is shorter than the duration's width (never with the merge rule of the
+    // integrator's last step, but then sound anyway): the hull of every step that may hold d.
+    StateBox end = at_upper;
+    for (const IntegrationStep& s : scratch_.steps) {
+      if (s.time.upper() >= lo) end = hull(end, to_state(s.over_step));
+    }
+    return end;
+  }
   // The duration is only known to lie in [lo, hi]: x(d) = x(hi) - integral_d^hi f, and the last
   // whole-step box holds x over [d, hi], so x(d) is in x(hi) - [0, hi - lo] f(that box), and in
   // that box itself.
