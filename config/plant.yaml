@@ -31,7 +31,7 @@
     # Where the truth lies in the pose enclosure: corner (exactly on a random corner, the worst
     # case for the proof) or uniform (offset uniformly inside the sensor bounds).
     sensor_mode: corner
-    max_run_time_s: 120.0
+    max_run_time_s: 120.0          # or twice a longer tube's duration after it arrived
     linger_s: 0.5
     # Defence in depth: the plant checks every command against the tube itself (the claimed
     # enclosure, and its own validated simulation from its own pose) and refuses one that fails.

@@ -8,6 +8,7 @@
 #include "config/node_identity.hpp"
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "dds/transport/vendor_status.hpp"
 #include "planner/plan_publisher.hpp"
 #include "ros2/graph/node_graph.hpp"
 
@@ -23,7 +24,9 @@ class DdsPlanPublisher final : public PlanPublisher {
 
   void publish_tube(const msg::Tube& tube) override { tube_.write(tube); }
   void publish_markers(const msg::MarkerArray& markers) override { markers_.write(markers); }
-  void publish_status(const msg::DiagnosticArray& status) override { status_.write(status); }
+  void publish_status(const msg::DiagnosticArray& status) override {
+    status_.write(dds::with_vendor(status, participant_.vendor()));
+  }
 
   /// Readers matched on the tube topic (for logs).
   int tube_readers() const { return tube_.matched_count(); }

@@ -10,6 +10,7 @@
 
 #include "core/interval/box.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "dds/transport/vendor_status.hpp"
 #include "plant/plant_topics.hpp"
 #include "plant/ros_time.hpp"
 
@@ -126,10 +127,20 @@ void PlantNode::subscribe_tube(const config::NodeIdentity& identity) {
         // Outside the lock: only the controller's settings are read (a tube may be large).
         PreparedTube prepared = controller_.prepare_tube(t);
         const std::lock_guard lock(mutex_);
-        controller_.on_tube(std::move(prepared), wall_clock_ns());
+        const std::int64_t now = wall_clock_ns();
+        if (!t.boxes.empty() && std::isfinite(t.boxes.back().time.upper)) {
+          const double twice_s = 2.0 * std::max(0.0, t.boxes.back().time.upper);
+          tube_run_limit_ns_ = std::max(tube_run_limit_ns_, now + seconds_to_ns(twice_s));
+        }
+        controller_.on_tube(std::move(prepared), now);
       },
       std::move(events), TopicNaming::kRaw));
   graph_.add(*tube_);
+}
+
+std::int64_t PlantNode::tube_run_limit() {
+  const std::lock_guard lock(mutex_);
+  return tube_run_limit_ns_;
 }
 
 void PlantNode::on_command(const msg::Command& command) {
@@ -160,7 +171,7 @@ void PlantNode::publish_status(std::int64_t now_ns) {
     const std::lock_guard lock(mutex_);
     status = make_plant_status(controller_, node_name_, counts_, now_ns, epoch_ns_);
   }
-  timed_write(status_, status);
+  timed_write(status_, dds::with_vendor(std::move(status), participant_.vendor()));
 }
 
 template <class T>
@@ -262,10 +273,11 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
       out << "goal reached: exiting with status 0 (" << timing_text() << ")" << std::endl;
       return kExitGoalReached;
     }
-    if (!goal && now >= give_up) {
+    if (!goal && now >= give_up && now >= tube_run_limit()) {
       publish_status(now);
       err << "error: goal not reached within max_run_time_s = " << settings_.max_run_time_s
-          << " s: exiting with status 1" << std::endl;
+          << " s (or twice the tube's duration after it arrived): exiting with status 1"
+          << std::endl;
       return kExitGoalNotReached;
     }
     const std::int64_t wake = std::min({due.truth, due.pose, due.status});

@@ -62,6 +62,7 @@ class PlantNode {
   void on_command(const msg::Command& command);
   /// Subscribes to the tube (QoS "tube": reliable, transient local, as the tracker).
   void subscribe_tube(const config::NodeIdentity& identity);
+  std::int64_t tube_run_limit();
   void on_silence(Silence cause);
   void publish_status(std::int64_t now_ns);
   void print_events(std::ostream& out, std::ostream& err);
@@ -69,7 +70,9 @@ class PlantNode {
   PlantSettings settings_;
   std::string node_name_;
   std::int64_t epoch_ns_;
-  std::mutex mutex_;  // guards controller_, counts_, qos_problem_
+  std::mutex mutex_;  // guards controller_, counts_, qos_problem_, tube_run_limit_ns_
+  /// A long tube extends max_run_time_s: twice its duration after it arrived (0: no tube yet).
+  std::int64_t tube_run_limit_ns_ = 0;
   PlantController controller_;
   PublishCounts counts_;
   std::string qos_problem_;

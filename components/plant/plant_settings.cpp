@@ -206,7 +206,8 @@ std::string plant_parameters_help() {
                                at start; negative tests), the plant's own check keeps the declared
   sensor_mode                  uniform | corner: where the truth lies in the pose enclosure;
                                corner: exactly on a random corner (corner)
-  max_run_time_s               exit 1 if the goal is not reached by then (120)
+  max_run_time_s               exit 1 if the goal is not reached by then (120), or by twice a
+                               longer tube's duration after the tube arrived
   linger_s                     keep publishing after the goal, then exit 0 (0.5)
   containment                  pose | position: what the plant's own check of every command
                                against the tube means by inside (the tracker's value) (pose)

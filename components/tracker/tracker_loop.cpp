@@ -79,7 +79,7 @@ void TrackerLoop::on_pose_deadline_missed() {
 }
 
 void TrackerLoop::warn_deadline_missed(TickOutput& out) {
-  if (!deadline_missed_ || deadline_warned_) return;
+  if (!deadline_missed_ || deadline_warned_ || arrived()) return;
   deadline_warned_ = true;
   out.warnings.push_back("pose deadline missed: no pose for more than " +
                          std::to_string(settings_.pose_deadline_s) + " s (" +
@@ -114,9 +114,14 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
     if (!timed_out_) {
       timed_out_ = true;
       ++counters_.pose_timeouts;
-      state_ = "no pose for " + std::to_string(settings_.pose_timeout_s) +
-               " s: not commanding (the plant brakes)";
-      out.warnings.push_back(state_);
+      // After the goal the plant is expected to fall silent (it exits): said, not warned.
+      if (arrived()) {
+        out.log.push_back("no pose since the goal was reached: the plant has finished");
+      } else {
+        state_ = "no pose for " + std::to_string(settings_.pose_timeout_s) +
+                 " s: not commanding (the plant brakes)";
+        out.warnings.push_back(state_);
+      }
     }
     return out;
   }

@@ -5,6 +5,7 @@
 #include <thread>
 #include <utility>
 
+#include "dds/transport/vendor_status.hpp"
 #include "plant/ros_time.hpp"
 #include "tracker/tracker_topics.hpp"
 
@@ -81,7 +82,7 @@ TrackerNode::~TrackerNode() {
 msg::DiagnosticArray TrackerNode::status(std::int64_t now_ns) const {
   msg::DiagnosticArray a = loop_.status(node_name_, now_ns);
   intake_.add_status(a.status.front());
-  return a;
+  return dds::with_vendor(std::move(a), participant_.vendor());
 }
 
 void TrackerNode::on_pose(const msg::StateEnclosure& pose) {

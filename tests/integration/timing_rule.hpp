@@ -6,11 +6,11 @@
 //    stop when commands stop, and a plant refusal for any reason that is not timing (below):
 //    such a refusal means the tracker sent a command it must not send.
 //  - Timing, printed and never failed on: refusals for a command's timing, and command deadline
-//    misses in a run where the plant itself was kept off the CPU at least as long as the
-//    deadline (its status's max_pose_lateness_ms).
+//    misses in a run where a measured stall (the plant's own pose delay, or the machine's on any
+//    CPU: stall_probe.hpp) plus one command period reaches the deadline.
 //  - Only a nominal run (the demo tests, the plant's own timing test) fails on a command
-//    deadline miss that the plant's stall does not explain; where a test kills, stops or
-//    restarts a node, or runs two robots on the two cores, misses are printed.
+//    deadline miss that no measured stall explains; where a test kills, stops or restarts a
+//    node, or runs two robots on the two cores, misses are printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -66,10 +67,20 @@ RefusalCounts refusal_counts(const Values& values) {
   return out;
 }
 
-/// A command deadline miss is the machine's when the plant's own loop woke up at least one
-/// deadline late: the plant was not running either, and no tracker could have been heard.
-inline bool deadline_misses_explained(double plant_max_pose_lateness_ms, double deadline_ms) {
-  return plant_max_pose_lateness_ms >= deadline_ms;
+/// What kept a run's control loop off the CPU: the plant's own worst pose delay (its status's
+/// max_pose_lateness_ms) and the machine's worst stall on any CPU (StallProbe, stall_probe.hpp).
+struct Stalls {
+  double plant_ms = 0;
+  double machine_ms = 0;
+  [[nodiscard]] double worst_ms() const { return std::max(plant_ms, machine_ms); }
+};
+
+/// A stall of S ms anywhere in the round pose -> tracker -> command delays one command by S, so
+/// the plant sees a gap of one command period plus S: the deadline is missed by the machine when
+/// period + S reaches it.
+inline bool deadline_misses_explained(const Stalls& stalls, double deadline_ms,
+                                      double command_period_ms) {
+  return stalls.worst_ms() + command_period_ms >= deadline_ms;
 }
 
 /// Judges a run's refusals by the rule: a refusal for a bug reason beyond those the test
@@ -98,21 +109,24 @@ inline std::string expect_only_timing_refusals(const RefusalCounts& counts,
   return line;
 }
 
-/// Judges a nominal run's command deadline misses: none, or all explained by the plant's own
-/// stall (then printed); anything else fails.
-inline void expect_deadline_misses_explained(std::uint64_t misses,
-                                             double plant_max_pose_lateness_ms, double deadline_ms,
+/// Judges a nominal run's command deadline misses: none, or all explained by a measured stall
+/// (then printed); anything else fails.
+inline void expect_deadline_misses_explained(std::uint64_t misses, const Stalls& stalls,
+                                             double deadline_ms, double command_period_ms,
                                              const std::string& context) {
   if (misses == 0) return;
-  if (deadline_misses_explained(plant_max_pose_lateness_ms, deadline_ms)) {
-    std::cout << "[ TIMING   ] " << misses << " command deadline miss(es) while the plant itself"
-              << " stalled " << plant_max_pose_lateness_ms << " ms (deadline " << deadline_ms
-              << " ms): the machine's, not failed on" << std::endl;
+  std::ostringstream measured;
+  measured << "the plant's worst pose delay " << stalls.plant_ms
+           << " ms, the machine's worst stall " << stalls.machine_ms << " ms (deadline "
+           << deadline_ms << " ms, command period " << command_period_ms << " ms)";
+  if (deadline_misses_explained(stalls, deadline_ms, command_period_ms)) {
+    std::cout << "[ TIMING   ] " << misses << " command deadline miss(es); " << measured.str()
+              << ": the machine's, not failed on" << std::endl;
     return;
   }
-  ADD_FAILURE() << misses << " command deadline miss(es), and the plant's worst stall was "
-                << plant_max_pose_lateness_ms << " ms, under the " << deadline_ms
-                << " ms deadline\n"
+  ADD_FAILURE() << misses
+                << " command deadline miss(es) that no measured stall explains: " << measured.str()
+                << "\n"
                 << context;
 }
 

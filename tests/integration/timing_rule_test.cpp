@@ -5,11 +5,16 @@
 
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
 
+#include <chrono>
 #include <set>
 #include <string>
+#include <thread>
 
 #include "plant/command_gate.hpp"
+#include "stall_probe.hpp"
 
 namespace vtt::testing {
 namespace {
@@ -52,10 +57,39 @@ TEST(TimingRule, ReportsTimingAndFailsOnBugsBeyondTheProvokedOnes) {
                           "claim_outside_tube");
 }
 
-TEST(TimingRule, ADeadlineMissFailsANominalRunUnlessThePlantStalledLonger) {
-  expect_deadline_misses_explained(0, 0, 80, "");
-  expect_deadline_misses_explained(2, 131, 80, "");
-  EXPECT_NONFATAL_FAILURE(expect_deadline_misses_explained(1, 79, 80, ""), "under the 80 ms");
+TEST(TimingRule, ADeadlineMissFailsANominalRunUnlessAMeasuredStallExplainsIt) {
+  // Deadline 80 ms, a command every 20 ms: a stall of 60 ms or more makes an 80 ms gap.
+  expect_deadline_misses_explained(0, {}, 80, 20, "");
+  expect_deadline_misses_explained(2, {.plant_ms = 69.5, .machine_ms = 0}, 80, 20, "");
+  expect_deadline_misses_explained(1, {.plant_ms = 3, .machine_ms = 104}, 80, 20, "");
+  EXPECT_NONFATAL_FAILURE(
+      expect_deadline_misses_explained(1, {.plant_ms = 59, .machine_ms = 40}, 80, 20, ""),
+      "no measured stall explains");
+}
+
+TEST(StallProbe, MeasuresACpuTakenFromNormalThreads) {
+  // A real-time thread pinned to CPU 0 spins for 30 ms: no normal thread runs there meanwhile,
+  // as when the hypervisor stops the CPU. Short enough not to disturb a test running beside.
+  const StallProbe probe;
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  bool real_time = false;
+  std::thread hog([&] {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(0, &set);
+    const sched_param fifo{.sched_priority = 1};
+    real_time = ::pthread_setaffinity_np(::pthread_self(), sizeof set, &set) == 0 &&
+                ::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &fifo) == 0;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(30);
+    while (real_time && std::chrono::steady_clock::now() < until) {
+    }
+  });
+  hog.join();
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(10));  // the probe wakes, late, and notes it
+  if (!real_time) GTEST_SKIP() << "SCHED_FIFO not permitted here (needs root or CAP_SYS_NICE)";
+  EXPECT_GE(probe.worst_stall_ms(), 25.0);
+  EXPECT_LT(probe.worst_stall_ms(), 1000.0);
 }
 
 }  // namespace

@@ -1,12 +1,18 @@
 #pragma once
 /// vtt_launch as a child of the demo: in its own process group (so a terminal's Ctrl-C reaches
 /// only the demo, which forwards exactly one SIGINT and the launcher shuts down once, cleanly),
-/// and sent SIGTERM by the kernel should the demo die (PR_SET_PDEATHSIG).
+/// and sent SIGTERM by the kernel should the demo die (PR_SET_PDEATHSIG). Its stdout and stderr
+/// come to the demo through pipes, line by line, so that the demo can both pass them on and read
+/// which node failed.
 #include <sys/types.h>
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "launch/line_buffer.hpp"
 
 namespace vtt::demo {
 
@@ -26,9 +32,23 @@ class ChildLaunch {
   void signal(int signo) const;
   pid_t pid() const { return pid_; }
 
+  /// A whole line of the child's output (without '\n'), and whether it came on stderr.
+  using LineSink = std::function<void(std::string_view line, bool from_stderr)>;
+  /// Hands every whole line the child has written so far to `sink`, without waiting; once the
+  /// child has exited, reads to the end of both pipes (the last line may lack its '\n').
+  void read_lines(const LineSink& sink);
+
  private:
+  struct Pipe {
+    int fd = -1;
+    launch::LineBuffer lines;
+  };
+  void read_pipe(Pipe& pipe, bool from_stderr, const LineSink& sink);
+
   pid_t pid_ = -1;
   std::optional<int> status_;
+  Pipe out_;
+  Pipe err_;
 };
 
 }  // namespace vtt::demo

@@ -19,6 +19,7 @@
 #include "demo_monitor/child_launch.hpp"
 #include "demo_monitor/demo_monitor.hpp"
 #include "demo_monitor/figure6.hpp"
+#include "demo_monitor/launch_output.hpp"
 #include "demo_monitor/run_summary.hpp"
 
 namespace {
@@ -39,7 +40,8 @@ The true state is checked against the tube on every ground-truth sample.
 Usage: vtt_demo [options] [-- launch arguments, e.g. plant_dds:=fastdds]
 
 Options:
-  --launch FILE       launch description (default: bringup/demo.launch.yaml of the source tree)
+  --launch FILE       launch description (default: bringup/demo.launch.yaml of the installed
+                      share/vtt, or of the source tree when run from the build tree)
   --out DIR           output folder (default: build/demo/<date>-<time>)
   --timeout S         the launch is stopped after S seconds (default 300)
   --no-launch         only watch a system started elsewhere, until the plant reports the goal
@@ -49,12 +51,41 @@ Options:
                       config/dds/default.{vendor}.xml; "{vendor}" becomes each process's vendor)
   -h, --help          this text
 
+Launch arguments of bringup/demo.launch.yaml (NAME:=VALUE after --):
+  scenario:=FILE      scenario file of all three nodes (default config/scenarios/reference.yaml;
+                      others in config/scenarios/, e.g. narrow_passage.yaml, unsolvable.yaml)
+  seed:=N             the plant's disturbance, sensor offsets and true start (default 1)
+  planner_dds:=V tracker_dds:=V plant_dds:=V   one node's vendor (default fastdds, cyclonedds,
+                      fastdds); `vtt_launch --help` and the launch file say more
+
 Exit status: 0 when the goal was reached, the true state stayed inside the tube on every sample
 and the launch ended cleanly; 1 otherwise; 2 for bad arguments.
 )";
 
+/// Where bringup/ and config/ are, and which vtt_launch to run.
+struct InstallPaths {
+  std::string share_dir;
+  std::string launch_exe;
+};
+
+/// An install has <prefix>/bin/vtt_demo with vtt_launch beside it and <prefix>/share/vtt; a
+/// build tree has no share/vtt there, and then the source tree it was configured from holds
+/// bringup/ and config/, and the build tree's vtt_launch is used.
+const InstallPaths& install_paths() {
+  static const InstallPaths paths = [] {
+    std::error_code ec;
+    const fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
+    const fs::path share = bin.parent_path() / "share" / "vtt";
+    if (!ec && fs::is_directory(share, ec)) {
+      return InstallPaths{share.lexically_normal().string(), (bin / "vtt_launch").string()};
+    }
+    return InstallPaths{VTT_SOURCE_DIR, VTT_LAUNCH_EXE};
+  }();
+  return paths;
+}
+
 struct DemoOptions {
-  std::string launch_file = VTT_SOURCE_DIR "/bringup/demo.launch.yaml";
+  std::string launch_file = install_paths().share_dir + "/bringup/demo.launch.yaml";
   std::string out_dir;
   double timeout_s = 300;
   bool no_launch = false;
@@ -80,6 +111,22 @@ DemoOptions parse(int argc, char** argv) {
     o.launch_args.assign(dash + 1, args.end());
     args.erase(dash, args.end());
   }
+  // --dds names every process's vendor (or "mixed"), not only the monitor's.
+  const auto dds = std::find_if(args.begin(), args.end(), [](const std::string& a) {
+    return a == "--dds" || a.starts_with("--dds=");
+  });
+  if (dds != args.end()) {
+    const bool joined = dds->starts_with("--dds=");
+    if (!joined && dds + 1 == args.end()) throw ArgumentError(0, "--dds", "expects a value");
+    const std::string vendor = joined ? dds->substr(6) : *(dds + 1);
+    args.erase(dds, dds + (joined ? 1 : 2));
+    if (vendor != "mixed") {
+      for (const char* node : {"planner", "tracker", "plant"}) {
+        o.launch_args.push_back(std::string(node) + "_dds:=" + vendor);
+      }
+      args.insert(args.begin() + 1, {"--dds", vendor});  // the monitor's, checked below
+    }
+  }
   try {
     o.participant = vtt::dds::participant_options_from_environment("demo_monitor");
     vtt::dds::consume_participant_args(args, o.participant);
@@ -98,7 +145,7 @@ DemoOptions parse(int argc, char** argv) {
   }
   // The project's vendor defaults (1 MB socket buffers, quick discovery) unless told otherwise.
   if (o.participant.config_file.empty()) {
-    o.participant.config_file = VTT_SOURCE_DIR "/config/dds/default.{vendor}.xml";
+    o.participant.config_file = install_paths().share_dir + "/config/dds/default.{vendor}.xml";
   }
   if (!(o.timeout_s > 0)) throw ArgumentError(0, "--timeout", "expected a positive number");
   if (o.out_dir.empty()) o.out_dir = default_out_dir();
@@ -113,23 +160,30 @@ void export_environment(const DemoOptions& o) {
   }
 }
 
-/// Runs (or watches) the launch to its end, printing progress; returns vtt_launch's status
-/// (-1 when watching only).
-int watch(const DemoOptions& o, vtt::demo::DemoMonitor& monitor) {
+/// Runs (or watches) the launch to its end, printing progress and passing the launcher's output
+/// on (read into `output`); returns vtt_launch's status (none when watching only).
+std::optional<int> watch(const DemoOptions& o, vtt::demo::DemoMonitor& monitor,
+                         vtt::demo::LaunchOutput& output) {
   std::optional<vtt::demo::ChildLaunch> launch;
   if (!o.no_launch) {
     std::vector<std::string> args = {"--timeout", std::to_string(o.timeout_s), o.launch_file};
     args.insert(args.end(), o.launch_args.begin(), o.launch_args.end());
-    launch.emplace(VTT_LAUNCH_EXE, args);
+    launch.emplace(install_paths().launch_exe, args);
   }
   bool forwarded = false;
   auto next_line = Clock::now();
+  const auto pass_on = [&](std::string_view line, bool from_stderr) {
+    (from_stderr ? std::cerr : std::cout) << line << '\n';
+    output.on_line(line, from_stderr);
+  };
   for (;;) {
     if (launch) {
-      if (const std::optional<int> status = launch->poll()) return *status;
+      const std::optional<int> status = launch->poll();
+      launch->read_lines(pass_on);  // to the end once it has exited
+      if (status) return *status;
     } else if (monitor.goal_reached() || g_interrupted.load()) {
       std::this_thread::sleep_for(std::chrono::seconds(1));  // the last samples
-      return -1;
+      return std::nullopt;
     }
     if (g_interrupted.load() && launch && !forwarded) {
       launch->signal(SIGINT);
@@ -156,16 +210,21 @@ int run(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto started = Clock::now();
-  vtt::demo::DemoMonitor monitor({o.participant, VTT_SOURCE_DIR "/config/qos/vtt.yaml"});
+  vtt::demo::DemoMonitor monitor(
+      {o.participant, install_paths().share_dir + "/config/qos/vtt.yaml"});
   std::cout << "[demo] monitor on " << vtt::dds::to_string(o.participant.vendor) << ", domain "
-            << o.participant.domain_id << "; launching " << o.launch_file << std::endl;
-  const int launcher_exit = watch(o, monitor);
+            << o.participant.domain_id << "; launching " << o.launch_file;
+  for (const std::string& a : o.launch_args) std::cout << " " << a;
+  std::cout << std::endl;
+  vtt::demo::LaunchOutput output;
+  const std::optional<int> launcher_exit = watch(o, monitor, output);
   const vtt::demo::RunRecord record = monitor.snapshot();
   vtt::demo::RunSummary summary = vtt::demo::summarize(record);
   summary.launcher_exit = launcher_exit;
+  summary.node_failures = output.failures();
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - started).count();
-  summary.vendors = fs::path(o.launch_file).filename().string();
-  for (const std::string& a : o.launch_args) summary.vendors += " " + a;
+  summary.launch = fs::path(o.launch_file).filename().string();
+  for (const std::string& a : o.launch_args) summary.launch += " " + a;
   const fs::path out = fs::absolute(o.out_dir);
   fs::create_directories(out);
   std::ofstream(out / "summary.json") << vtt::demo::to_json(summary);
@@ -177,7 +236,7 @@ int run(int argc, char** argv) {
                                 ", " +
                                 std::to_string(summary.truth_samples - summary.truth_outside) +
                                 "/" + std::to_string(summary.truth_samples) +
-                                " ground-truth samples inside the tube; " + summary.vendors;
+                                " ground-truth samples inside the tube; " + summary.launch;
     vtt::demo::write_figure6(record, (out / "fig6.svg").string(), caption);
     vtt::demo::write_figure6(record, (out / "fig6.png").string(), caption);
   } else {

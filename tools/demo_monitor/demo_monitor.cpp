@@ -34,22 +34,19 @@ struct DemoMonitor::Readers {
 std::string progress_line(const Progress& p) {
   std::ostringstream os;
   os.precision(1);
-  os << std::fixed << "t " << p.elapsed_s << " s | box ";
+  os << std::fixed << "t " << p.elapsed_s << " s | ";
   if (p.boxes == 0) {
-    os << "-/- (no tube yet)";
+    os << "no tube yet";
   } else {
-    os << (p.box ? std::to_string(*p.box + 1) : std::string("OUTSIDE")) << "/" << p.boxes;
+    os << "box " << (p.box ? std::to_string(*p.box + 1) : std::string("OUTSIDE")) << "/" << p.boxes;
   }
   os.precision(2);
-  os << " | goal ";
-  if (p.distance_to_goal_m) {
-    os << *p.distance_to_goal_m << " m";
-  } else {
-    os << "-";
-  }
+  if (p.distance_to_goal_m) os << " | goal " << *p.distance_to_goal_m << " m";
   os << " | cmds " << p.commands_seen << " refused " << p.commands_refused << " | deadline misses "
-     << p.deadline_misses << " | fallbacks " << (p.fallbacks.empty() ? "-" : p.fallbacks)
-     << " | plant: " << (p.plant_state.empty() ? "-" : p.plant_state);
+     << p.deadline_misses;
+  // Cycles that ended at each level of the fallback chain (0 nominal ... 3 safe stop, 4 none).
+  if (!p.fallbacks.empty()) os << " | fallback levels 0-4: " << p.fallbacks;
+  os << " | plant: " << (p.plant_state.empty() ? "-" : p.plant_state);
   if (p.truth_outside > 0) os << " | OUTSIDE THE TUBE: " << p.truth_outside << " samples";
   return os.str();
 }

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "dds/transport/vendor_status.hpp"
 #include "plant/command_gate.hpp"
 #include "plant/plant_topics.hpp"
 
@@ -23,12 +24,14 @@ bool names_node(const std::string& status_name, std::string_view node) {
   return status_name.ends_with("/" + std::string(node));
 }
 
+std::string_view node_name(NodeRole role) {
+  return role == NodeRole::kPlanner ? "planner" : role == NodeRole::kTracker ? "tracker" : "plant";
+}
+
 }  // namespace
 
 const msg::DiagnosticStatus* find_status(const RunRecord& record, NodeRole role) {
-  const std::string_view node = role == NodeRole::kPlanner   ? "planner"
-                                : role == NodeRole::kTracker ? "tracker"
-                                                             : "plant";
+  const std::string_view node = node_name(role);
   for (const auto& [name, status] : record.status) {
     if (names_node(name, node)) return &status;
   }
@@ -77,6 +80,13 @@ NodeCounters node_counters(const RunRecord& record) {
   if (const msg::DiagnosticStatus* pl = find_status(record, NodeRole::kPlanner)) {
     c.planner_seen = true;
     c.plan_id = status_count(*pl, kPlannerPlanId);
+  }
+  for (const NodeRole role : {NodeRole::kPlanner, NodeRole::kTracker, NodeRole::kPlant}) {
+    const msg::DiagnosticStatus* st = find_status(record, role);
+    if (st == nullptr) continue;
+    if (auto v = status_value(*st, dds::kVendorStatusKey)) {
+      c.vendors.emplace_back(node_name(role), *v);
+    }
   }
   return c;
 }

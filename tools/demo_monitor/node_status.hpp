@@ -48,6 +48,8 @@ struct NodeCounters {
   // planner
   bool planner_seen = false;
   std::uint64_t plan_id = 0;
+  // all three: (node, DDS implementation) of each node that reported one
+  std::vector<std::pair<std::string, std::string>> vendors;
 };
 
 NodeCounters node_counters(const RunRecord& record);

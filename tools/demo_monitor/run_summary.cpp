@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "demo_monitor/node_status.hpp"
@@ -22,17 +23,15 @@ void check_truth(const RunRecord& record, RunSummary& s) {
   if (!record.tube || record.truth.empty()) return;
   TubeContainment tube(*record.tube);
   const std::int64_t t0 = record.truth.front().stamp_ns;
-  double min_margin = 1e300;
   for (const TruthSample& x : record.truth) {
     const Containment c = tube.locate(x.x, x.y, x.theta);
     if (!c.box) {
       if (s.truth_outside++ == 0) s.first_outside_s = static_cast<double>(x.stamp_ns - t0) * 1e-9;
     } else {
-      min_margin = std::min(min_margin, c.margin_m);
+      s.min_margin_m = std::min(s.min_margin_m.value_or(c.margin_m), c.margin_m);
     }
   }
-  s.min_margin_m = s.truth_outside == s.truth_samples ? -1.0 : min_margin;
-  s.always_inside_tube = s.truth_outside == 0;
+  s.always_inside_tube = s.started && s.truth_outside == 0;
 }
 
 void json_string(std::ostringstream& os, const std::string& text) {
@@ -50,6 +49,37 @@ void json_string(std::ostringstream& os, const std::string& text) {
   os << '"';
 }
 
+/// A number, or null when there is none.
+template <class Number>
+void json_number(std::ostringstream& os, const std::optional<Number>& x) {
+  if (x) {
+    os << *x;
+  } else {
+    os << "null";
+  }
+}
+
+/// An object of string values, keys in the order given.
+void json_strings(std::ostringstream& os,
+                  const std::vector<std::pair<std::string, std::string>>& fields) {
+  os << '{';
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    os << (i > 0 ? ", " : "");
+    json_string(os, fields[i].first);
+    os << ": ";
+    json_string(os, fields[i].second);
+  }
+  os << '}';
+}
+
+/// `,\n  "key": "text"`: the next field of the summary object.
+void json_field(std::ostringstream& os, const std::string& key, const std::string& text) {
+  os << ",\n  ";
+  json_string(os, key);
+  os << ": ";
+  json_string(os, text);
+}
+
 void json_counts(std::ostringstream& os,
                  const std::vector<std::pair<std::string, std::uint64_t>>& counts) {
   os << '{';
@@ -65,6 +95,7 @@ void json_counts(std::ostringstream& os,
 
 RunSummary summarize(const RunRecord& record) {
   RunSummary s;
+  s.started = record.tube.has_value() && record.first_motion_ns != 0;
   check_truth(record, s);
   s.tubes_received = record.tubes_received;
   if (record.tube) {
@@ -89,6 +120,7 @@ RunSummary summarize(const RunRecord& record) {
   s.applied_disturbance_scale = c.applied_disturbance_scale;
   s.sensor_mode = c.sensor_mode;
   s.model_violations = c.model_violations;
+  s.vendors = c.vendors;
   if (record.first_motion_ns != 0) {
     s.duration_s = static_cast<double>(record.last_truth_ns - record.first_motion_ns) * 1e-9;
   }
@@ -115,10 +147,14 @@ std::string to_json(const RunSummary& s) {
      << ",\n  \"assumption_violated\": " << (s.assumption_violated() ? "true" : "false")
      << ",\n  \"model_violations\": " << s.model_violations
      << ",\n  \"goal_reached\": " << (s.goal_reached ? "true" : "false")
+     << ",\n  \"started\": " << (s.started ? "true" : "false")
      << ",\n  \"always_inside_tube\": " << (s.always_inside_tube ? "true" : "false")
      << ",\n  \"truth_samples\": " << s.truth_samples
-     << ",\n  \"truth_outside\": " << s.truth_outside << ",\n  \"min_margin_m\": " << s.min_margin_m
-     << ",\n  \"max_truth_gap_s\": " << s.max_truth_gap_s << ",\n  \"tube_boxes\": " << s.tube_boxes
+     << ",\n  \"truth_outside\": " << s.truth_outside << ",\n  \"first_outside_s\": ";
+  json_number(os, s.first_outside_s);
+  os << ",\n  \"min_margin_m\": ";
+  json_number(os, s.min_margin_m);
+  os << ",\n  \"max_truth_gap_s\": " << s.max_truth_gap_s << ",\n  \"tube_boxes\": " << s.tube_boxes
      << ",\n  \"plan_id\": " << s.plan_id << ",\n  \"commands_sent\": " << s.commands_sent
      << ",\n  \"commands_seen\": " << s.commands_seen
      << ",\n  \"commands_received\": " << s.commands_received
@@ -135,15 +171,22 @@ std::string to_json(const RunSummary& s) {
   os << ",\n  \"validation_failures_per_level\": ";
   json_counts(os, s.validation_failures);
   os << ",\n  \"duration_s\": " << s.duration_s << ",\n  \"wall_time_s\": " << s.wall_time_s
-     << ",\n  \"launcher_exit\": " << s.launcher_exit << ",\n  \"vendors\": ";
-  json_string(os, s.vendors);
-  os << ",\n  \"disturbance_mode\": ";
-  json_string(os, s.disturbance_mode);
+     << ",\n  \"launcher_exit\": ";
+  json_number(os, s.launcher_exit);
+  json_field(os, "launch", s.launch);
+  os << ",\n  \"vendors\": ";
+  json_strings(os, s.vendors);
+  os << ",\n  \"node_failures\": [";
+  for (std::size_t i = 0; i < s.node_failures.size(); ++i) {
+    const NodeFailure& f = s.node_failures[i];
+    os << (i > 0 ? ", " : "");
+    json_strings(os, {{"node", f.node}, {"how", f.how}, {"last_line", f.last_line}});
+  }
+  os << "]";
+  json_field(os, "disturbance_mode", s.disturbance_mode);
   // A string: the plant's decimal text as it reported it ("" when it did not say).
-  os << ",\n  \"applied_disturbance_scale\": ";
-  json_string(os, s.applied_disturbance_scale);
-  os << ",\n  \"sensor_mode\": ";
-  json_string(os, s.sensor_mode);
+  json_field(os, "applied_disturbance_scale", s.applied_disturbance_scale);
+  json_field(os, "sensor_mode", s.sensor_mode);
   os << "\n}\n";
   return os.str();
 }
@@ -151,11 +194,23 @@ std::string to_json(const RunSummary& s) {
 std::string to_text(const RunSummary& s) {
   std::ostringstream os;
   os.precision(3);
-  os << (s.success() ? "SUCCESS" : "FAILURE") << ": goal "
-     << (s.goal_reached ? "reached" : "NOT reached") << "; true state "
-     << (s.always_inside_tube ? "inside the tube on every sample" : "NOT always inside the tube")
-     << " (" << s.truth_samples - s.truth_outside << "/" << s.truth_samples
-     << " ground-truth samples inside, smallest margin " << s.min_margin_m << " m)\n";
+  os << (s.success() ? "SUCCESS" : "FAILURE") << ": ";
+  if (!s.started) {
+    os << "not started: "
+       << (s.tubes_received == 0 ? "no tube was received" : "the robot never moved") << "\n";
+  } else {
+    os << "goal " << (s.goal_reached ? "reached" : "NOT reached") << "; true state "
+       << (s.always_inside_tube ? "inside the tube on every sample" : "NOT always inside the tube")
+       << " (" << s.truth_samples - s.truth_outside << "/" << s.truth_samples
+       << " ground-truth samples inside";
+    if (s.min_margin_m) os << ", smallest margin " << *s.min_margin_m << " m";
+    if (s.first_outside_s) os << "; first outside at " << *s.first_outside_s << " s";
+    os << ")\n";
+  }
+  for (const NodeFailure& f : s.node_failures) {
+    os << "  NODE FAILED: " << f.node << " (" << f.how << ")"
+       << (f.last_line.empty() ? std::string() : ": " + f.last_line) << "\n";
+  }
   if (s.assumption_violated()) {
     os << "  ASSUMPTION VIOLATED: the run is outside what the proof assumes (";
     if (s.model_violations > 0)
@@ -166,8 +221,12 @@ std::string to_text(const RunSummary& s) {
     }
     os << ")\n";
   }
-  os << "  tube: " << s.tube_boxes << " boxes, plan " << s.plan_id << "; robot time "
-     << s.duration_s << " s, wall time " << s.wall_time_s << " s\n";
+  if (s.tubes_received == 0) {
+    os << "  tube: none; wall time " << s.wall_time_s << " s\n";
+  } else {
+    os << "  tube: " << s.tube_boxes << " boxes, plan " << s.plan_id << "; robot time "
+       << s.duration_s << " s, wall time " << s.wall_time_s << " s\n";
+  }
   os << "  commands: sent " << s.commands_sent << ", accepted " << s.commands_accepted
      << ", refused " << s.commands_refused;
   for (const auto& [reason, n] : s.refused_by_reason) {
@@ -181,9 +240,24 @@ std::string to_text(const RunSummary& s) {
   for (const auto& [level, n] : s.fallbacks) os << " " << level << "=" << n;
   if (!s.validation_failures.empty()) os << "\n  validation failures per level:";
   for (const auto& [level, n] : s.validation_failures) os << " " << level << "=" << n;
-  os << "\n  plant: disturbance " << s.disturbance_mode << " x" << s.applied_disturbance_scale
-     << " the declared bounds, sensor " << s.sensor_mode;
-  os << "\n  launcher exit status " << s.launcher_exit << "; " << s.vendors << "\n";
+  if (s.disturbance_mode.empty()) {
+    os << "\n  plant: no status received";
+  } else {
+    os << "\n  plant: disturbance " << s.disturbance_mode << " x" << s.applied_disturbance_scale
+       << " the declared bounds, sensor " << s.sensor_mode;
+  }
+  os << "\n  launcher ";
+  if (s.launcher_exit) {
+    os << "exit status " << *s.launcher_exit;
+  } else {
+    os << "not run by the demo";
+  }
+  os << (s.launch.empty() ? "" : "; ") << s.launch;
+  if (!s.vendors.empty()) os << " (";
+  for (std::size_t i = 0; i < s.vendors.size(); ++i) {
+    os << (i > 0 ? " " : "") << s.vendors[i].first << "=" << s.vendors[i].second;
+  }
+  os << (s.vendors.empty() ? "" : ")") << "\n";
   return os.str();
 }
 

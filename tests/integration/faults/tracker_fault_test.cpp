@@ -43,10 +43,10 @@ void expect_goal_inside_tube(FaultRun& run, int status) {
   EXPECT_EQ(status, 0) << context;
   EXPECT_TRUE(s.goal_reached) << context;
   EXPECT_GT(s.truth_samples, 1000u) << context;
-  EXPECT_EQ(s.truth_outside, 0u) << "first exit at " << s.first_outside_s << " s\n" << context;
+  EXPECT_EQ(s.truth_outside, 0u) << to_text(s) << context;
   EXPECT_TRUE(s.always_inside_tube) << context;
   record("truth_samples", static_cast<double>(s.truth_samples));
-  record("min_margin_m", s.min_margin_m);
+  if (s.min_margin_m) record("min_margin_m", *s.min_margin_m);
 }
 
 class TrackerKilled : public ::testing::TestWithParam<Arrangement> {};

@@ -17,6 +17,7 @@
 
 #include "../launch/launcher_process.hpp"
 #include "../launch/temp_dir.hpp"
+#include "../stall_probe.hpp"
 #include "../timing_rule.hpp"
 #include "domain_lease.hpp"
 #include "plant_peer.hpp"
@@ -138,6 +139,8 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   // neither misses the deadline nor delivers a valid command late unless it stalls that long
   // (then the timing rule, ../timing_rule.hpp, reports it).
   constexpr double kDeadlineMs = 300;
+  constexpr std::chrono::milliseconds kCommandPeriod{50};
+  const ::vtt::testing::StallProbe stalls;
   auto plant = start_plant(
       vendor, domain,
       {"command_deadline_s:=" + std::to_string(kDeadlineMs * 1e-3), "max_run_time_s:=120.0"});
@@ -157,7 +160,7 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   const msg::Command first_valid = command(++seq, 0.5, 0.0, 150, 300);
   peer.send(first_valid);
   for (int k = 0; k < 20; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(kCommandPeriod);
     peer.send(command(++seq, 0.5, 0.1, 150, 300));
     if (k == 5) peer.send(first_valid);                          // a replay: old sequence
     if (k == 8) peer.send(command(++seq, 0.5, 0.0, -30, 300));   // late
@@ -171,9 +174,9 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
   // ../timing_rule.hpp, judges every refusal at the end).
   EXPECT_GE(peer.count("refused.late"), 2u);
   EXPECT_EQ(peer.count("refused.non_finite"), 3u);
-  expect_deadline_misses_explained(peer.count("command_deadline_misses"),
-                                   max_pose_lateness_ms(peer), kDeadlineMs,
-                                   peer.value("last_refusal"));
+  expect_deadline_misses_explained(
+      peer.count("command_deadline_misses"), {max_pose_lateness_ms(peer), stalls.worst_stall_ms()},
+      kDeadlineMs, static_cast<double>(kCommandPeriod.count()), peer.value("last_refusal"));
 
   // 3. Silence: the deadline is missed and the plant brakes at once, before the window of the
   // last command would have ended (sent at last_sent_ns, it ran until last_sent_ns + 450 ms).

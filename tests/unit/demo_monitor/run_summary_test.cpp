@@ -131,7 +131,8 @@ TEST(Summarize, FailsARunWithOneSampleOutsideTheTube) {
   EXPECT_FALSE(s.always_inside_tube);
   EXPECT_FALSE(s.success());
   EXPECT_EQ(s.truth_outside, 1u);
-  EXPECT_NEAR(s.first_outside_s, 0.01, 1e-12);
+  ASSERT_TRUE(s.first_outside_s.has_value());
+  EXPECT_NEAR(*s.first_outside_s, 0.01, 1e-12);
 }
 
 TEST(Summarize, FailsWithoutTubeOrSamplesOrGoal) {
@@ -142,9 +143,59 @@ TEST(Summarize, FailsWithoutTubeOrSamplesOrGoal) {
   RunRecord no_goal = record_with({{0, 0.5, 0.5, 0}});
   no_goal.status["/plant"].values[0].value = "false";
   EXPECT_FALSE(summarize(no_goal).success());
-  RunSummary unclean = summarize(record_with({{0, 0.5, 0.5, 0}}));
+  RunSummary unclean = summarize(
+      record_with({{0, 0.5, 0.5, 0}, {10'000'000, 1.0, 0.5, 0.1}, {20'000'000, 3.0, 0.5, 0.1}}));
+  ASSERT_TRUE(unclean.success());
   unclean.launcher_exit = 1;
   EXPECT_FALSE(unclean.success());
+}
+
+TEST(Summarize, ARunThatNeverMovedIsNotStartedWithoutSentinelFigures) {
+  // A plant reporting standstill poses but no tube: no verdict on the tube, no margin.
+  RunRecord no_tube = record_with({{0, 0.5, 0.5, 0}, {10'000'000, 0.5, 0.5, 0}});
+  no_tube.tube.reset();
+  no_tube.tubes_received = 0;
+  no_tube.first_motion_ns = 0;
+  const RunSummary s = summarize(no_tube);
+  EXPECT_FALSE(s.started);
+  EXPECT_FALSE(s.success());
+  EXPECT_FALSE(s.min_margin_m.has_value());
+  const std::string text = to_text(s);
+  EXPECT_NE(text.find("FAILURE: not started: no tube was received"), std::string::npos) << text;
+  EXPECT_EQ(text.find("margin"), std::string::npos) << text;
+  EXPECT_EQ(text.find("-1"), std::string::npos) << text;
+  EXPECT_NE(to_json(s).find("\"min_margin_m\": null"), std::string::npos) << to_json(s);
+  EXPECT_NE(to_json(s).find("\"started\": false"), std::string::npos) << to_json(s);
+}
+
+TEST(Summarize, AFailedNodeFailsTheRunAndIsNamedWithItsLastLine) {
+  RunSummary s = summarize(
+      record_with({{0, 0.5, 0.5, 0}, {10'000'000, 1.0, 0.5, 0.1}, {20'000'000, 3.0, 0.5, 0.1}}));
+  ASSERT_TRUE(s.success());
+  s.node_failures.push_back({"tracker", "exit code 2", "vtt_tracker: tracker.yaml:3:5: typo"});
+  EXPECT_FALSE(s.success());
+  EXPECT_NE(to_text(s).find("NODE FAILED: tracker (exit code 2): vtt_tracker: tracker.yaml:3:5"),
+            std::string::npos)
+      << to_text(s);
+  EXPECT_NE(to_json(s).find("\"node_failures\": [{\"node\": \"tracker\", \"how\": \"exit code 2\""),
+            std::string::npos)
+      << to_json(s);
+}
+
+TEST(Summarize, ListsEachNodesVendorFromItsStatus) {
+  RunRecord r =
+      record_with({{0, 0.5, 0.5, 0}, {10'000'000, 1.0, 0.5, 0.1}, {20'000'000, 3.0, 0.5, 0.1}});
+  r.status["/plant"].values.push_back({"dds", "fastdds"});
+  msg::DiagnosticStatus tracker;
+  tracker.name = "/tracker";
+  tracker.values = {{"dds", "cyclonedds"}};
+  r.status["/tracker"] = tracker;
+  const RunSummary s = summarize(r);
+  EXPECT_EQ(s.vendors, (std::vector<std::pair<std::string, std::string>>{{"tracker", "cyclonedds"},
+                                                                         {"plant", "fastdds"}}));
+  EXPECT_NE(to_json(s).find("\"vendors\": {\"tracker\": \"cyclonedds\", \"plant\": \"fastdds\"}"),
+            std::string::npos)
+      << to_json(s);
 }
 
 }  // namespace
