@@ -1,5 +1,6 @@
 # Small helpers so every target is declared the same way: explicit sources, a vtt:: alias,
 # the warnings target, and the components/ folder as the include root ("core/...", "dds/...").
+# What is installed (the public libraries, the programs) is decided in VttInstall.cmake.
 function(vtt_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   add_library(vtt_${name} ${ARG_SOURCES})
@@ -10,7 +11,6 @@ function(vtt_add_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vtt>)
   target_link_libraries(vtt_${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE vtt::warnings ${ARG_PRIVATE_LIBS})
   target_compile_features(vtt_${name} PUBLIC cxx_std_20)
-  install(TARGETS vtt_${name} EXPORT vttTargets)
 endfunction()
 
 function(vtt_add_executable name)

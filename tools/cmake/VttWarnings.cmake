@@ -6,4 +6,3 @@ target_compile_options(vtt_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference
   -Wimplicit-fallthrough>)
-install(TARGETS vtt_warnings EXPORT vttTargets)

@@ -20,4 +20,3 @@ target_include_directories(vtt_launcher PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
 vtt_add_executable(vtt_launch SOURCES main.cpp LIBS vtt::launcher)
 # Default for $(find-pkg-share vtt) when run from a build tree (an install uses share/vtt).
 target_compile_definitions(vtt_launch PRIVATE VTT_LAUNCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-install(TARGETS vtt_launch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
