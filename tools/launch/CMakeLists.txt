@@ -7,12 +7,15 @@ vtt_add_library(launcher
     launch_options.cpp
     launch_parser.cpp
     line_buffer.cpp
+    node_entry.cpp
     output_sink.cpp
     process_table.cpp
+    ros_namespace.cpp
     run_outcome.cpp
     signal_pipe.cpp
     substitution.cpp
     supervisor.cpp
+    value_reader.cpp
   PRIVATE_LIBS yaml-cpp)
 # Headers live here, not under components/, and are included as "launch/...".
 target_include_directories(vtt_launcher PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/tools>)

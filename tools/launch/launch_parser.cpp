@@ -2,104 +2,92 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
+#include <utility>
 
 #include "launch/launch_error.hpp"
+#include "launch/ros_namespace.hpp"
 
 namespace vtt::launch {
 
 namespace {
 
+namespace fs = std::filesystem;
+
+// A file includes another at most this deep: deeper is a mistake, not a design.
+constexpr std::size_t kMaxIncludeDepth = 16;
+
 std::string parent_dir(const std::string& file) {
-  std::filesystem::path p = std::filesystem::absolute(file).lexically_normal();
-  return p.parent_path().string();
+  return fs::absolute(file).lexically_normal().parent_path().string();
 }
 
-// ROS 2 node names: letters, digits and '_', not starting with a digit.
-bool valid_ros_name(const std::string& s) {
-  if (s.empty() || (std::isdigit(static_cast<unsigned char>(s[0])) != 0)) {
-    return false;
+std::string read_whole_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) {
+    throw LaunchError(file + ": cannot open launch file: " + std::strerror(errno));
   }
-  for (const char c : s) {
-    if ((std::isalnum(static_cast<unsigned char>(c)) == 0) && c != '_') {
-      return false;
-    }
-  }
-  return true;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
-// "ns", "/ns/" and "/ns" all mean "/ns"; "" and "/" mean the root namespace (empty).
-std::string normalize_namespace(std::string ns) {
-  while (!ns.empty() && ns.back() == '/') {
-    ns.pop_back();
+std::string joined_keys(const std::map<std::string, std::string>& map) {
+  std::string out;
+  for (const auto& [key, value] : map) {
+    out.append(out.empty() ? "" : ", ").append(key);
   }
-  if (!ns.empty() && ns.front() != '/') {
-    ns.insert(ns.begin(), '/');
-  }
-  return ns;
-}
-
-// A YAML scalar the user quoted stays a string for ROS 2: re-quote it in YAML syntax.
-std::string yaml_single_quote(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) {
-    out += c;
-    if (c == '\'') {
-      out += '\'';
-    }
-  }
-  return out + "'";
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace
 
 LaunchParser::LaunchParser(std::string file, const ParseOptions& options)
-    : file_(std::move(file)),
-      options_(options),
-      subst_(parent_dir(file_), options.packages, options.env) {
-  desc_.file = file_;
+    : options_(options),
+      subst_(parent_dir(file), options.packages, options.env),
+      file_{ValueReader(file, subst_), {}, false} {
+  desc_.file = std::move(file);
+  // Command-line values are set before anything is read, as ROS 2 sets them: they reach the
+  // `arg` of that name in every file, included ones too.
+  for (const auto& [name, value] : options_.arg_overrides) {
+    subst_.set_var(name, value);
+  }
 }
 
-LaunchDescription LaunchParser::parse_file() {
-  std::ifstream in(file_);
-  if (!in) {
-    throw LaunchError(file_ + ": cannot open launch file: " + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_text(text.str());
-}
+LaunchDescription LaunchParser::parse_file() { return parse_text(read_whole_file(desc_.file)); }
 
 LaunchDescription LaunchParser::parse_text(const std::string& text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw LaunchError(file_ + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
-  }
-  parse_root(root);
+  include_chain_.push_back(fs::absolute(desc_.file).lexically_normal().string());
+  parse_document(text);
   check_overrides_used();
   desc_.args = subst_.vars();
   return desc_;
 }
 
-void LaunchParser::parse_root(const YAML::Node& root) {
+void LaunchParser::parse_document(const std::string& text) {
+  const std::string& file = values().file();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw LaunchError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  }
   if (!root.IsMap()) {
-    throw LaunchError(file_ + ":1:1: a launch file is a map with one key 'launch:'" +
+    throw LaunchError(file + ":1:1: a launch file is a map with one key 'launch:'" +
                       std::string(root.IsNull() ? " (the file is empty)" : ""));
   }
-  check_keys(root, "launch file", {"launch"});
-  const YAML::Node list = child(root, "launch", true);
+  values().check_keys(root, "launch file", {"launch"});
+  parse_entries(values().child(root, "launch", true), "launch");
+}
+
+void LaunchParser::parse_entries(const YAML::Node& list, const std::string& key) {
   if (!list.IsSequence()) {
-    fail(list, "'launch' must be a list of entries (- arg: ..., - node: ...)");
+    values().fail(list, "'" + key + "' must be a list of entries (- arg: ..., - node: ...)");
   }
   for (const YAML::Node& entry : list) {
     parse_entry(entry);
@@ -108,13 +96,17 @@ void LaunchParser::parse_root(const YAML::Node& root) {
 
 void LaunchParser::parse_entry(const YAML::Node& entry) {
   if (!entry.IsMap() || entry.size() != 1) {
-    fail(entry, "each launch entry is a map with exactly one key: arg, let, set_env or node");
+    values().fail(entry, "each launch entry is a map with exactly one key (arg, node, ...)");
   }
   const auto it = entry.begin();
   const std::string kind = it->first.as<std::string>();
   const YAML::Node body = it->second;
+  if (kind == "group") {
+    parse_group(body);
+    return;
+  }
   if (!body.IsMap()) {
-    fail(body, "'" + kind + "' needs a map of attributes");
+    values().fail(body, "'" + kind + "' needs a map of attributes");
   }
   if (kind == "arg") {
     parse_arg(body);
@@ -124,202 +116,194 @@ void LaunchParser::parse_entry(const YAML::Node& entry) {
     parse_set_env(body);
   } else if (kind == "node") {
     parse_node(body, it->first.Mark());
+  } else if (kind == "push-ros-namespace" || kind == "push_ros_namespace") {
+    parse_push_namespace(body);
+  } else if (kind == "include") {
+    parse_include(body);
   } else {
-    fail(it->first, "unknown launch entry '" + kind +
-                        "' (supported: arg, let, set_env, node; see bringup/README.md)");
+    values().fail(it->first, "unknown launch entry '" + kind +
+                                 "' (supported: arg, let, set_env, node, group, "
+                                 "push-ros-namespace, include; see bringup/README.md)");
   }
 }
 
 void LaunchParser::parse_arg(const YAML::Node& n) {
-  check_keys(n, "arg", {"name", "default", "description"});
-  const std::string name = scalar(child(n, "name", true), "arg name");
-  if (declared_args_.count(name) != 0) {
-    fail(n,
-         "launch argument '" + name + "' declared twice (first at " + declared_args_[name] + ")");
+  values().check_keys(n, "arg", {"name", "default", "description"});
+  const std::string name = values().scalar(values().child(n, "name", true), "arg name");
+  auto& declared = file_.declared_args;
+  if (declared.contains(name)) {
+    values().fail(
+        n, "launch argument '" + name + "' declared twice (first at " + declared[name] + ")");
   }
-  declared_args_[name] = where(n);
-  const auto over = options_.arg_overrides.find(name);
-  if (over != options_.arg_overrides.end()) {
-    subst_.set_var(name, over->second);
-    return;
+  declared[name] = values().where(n);
+  all_declared_args_.insert(name);
+  if (subst_.has_var(name)) {
+    return;  // given on the command line, by the include, or set around this file (ROS 2)
   }
-  const YAML::Node def = child(n, "default", false);
+  const YAML::Node def = values().child(n, "default", false);
   if (!def) {
-    fail(n, "launch argument '" + name + "' has no default; give it as " + name + ":=VALUE");
+    values().fail(n, "launch argument '" + name + "' has no default; give it as " + name +
+                         ":=VALUE" + (file_.included ? " or in the include's 'arg'" : ""));
   }
-  subst_.set_var(name, scalar(def, "default of '" + name + "'"));
+  subst_.set_var(name, values().scalar(def, "default of '" + name + "'"));
 }
 
 void LaunchParser::parse_let(const YAML::Node& n) {
-  check_keys(n, "let", {"name", "value"});
-  const std::string name = scalar(child(n, "name", true), "let name");
-  subst_.set_var(name, scalar(child(n, "value", true), "value of '" + name + "'"));
+  values().check_keys(n, "let", {"name", "value"});
+  const std::string name = values().scalar(values().child(n, "name", true), "let name");
+  subst_.set_var(name,
+                 values().scalar(values().child(n, "value", true), "value of '" + name + "'"));
 }
 
+// At the top of the file given to vtt_launch, set_env is for every node (bringup/README.md);
+// inside a group or an included file it is for the nodes after it in that scope, as in ROS 2.
 void LaunchParser::parse_set_env(const YAML::Node& n) {
-  check_keys(n, "set_env", {"name", "value"});
-  desc_.env.push_back({scalar(child(n, "name", true), "set_env name"),
-                       scalar(child(n, "value", true), "set_env value")});
+  values().check_keys(n, "set_env", {"name", "value"});
+  EnvVar var{values().scalar(values().child(n, "name", true), "set_env name"),
+             values().scalar(values().child(n, "value", true), "set_env value")};
+  (nested_ ? scope_.env : desc_.env).push_back(std::move(var));
 }
 
 void LaunchParser::parse_node(const YAML::Node& n, const YAML::Mark& at) {
-  check_keys(n, "node",
-             {"pkg", "exec", "name", "namespace", "args", "param", "remap", "env", "respawn",
-              "respawn_delay", "respawn_max_retries", "output", "on_exit", "dds", "if", "unless",
-              "launch-prefix", "ros_args"});
-  if (!enabled(n)) {
+  std::optional<NodeDescription> node = read_node_entry(n, at, values(), scope_);
+  if (node) {
+    check_unique_name(*node, n, at);
+    desc_.nodes.push_back(std::move(*node));
+  }
+}
+
+void LaunchParser::parse_push_namespace(const YAML::Node& n) {
+  values().check_keys(n, "push-ros-namespace", {"namespace"});
+  const YAML::Node ns = values().child(n, "namespace", true);
+  const std::string pushed = push_namespace(scope_.ros_namespace, values().scalar(ns, "namespace"));
+  if (!valid_namespace(pushed)) {
+    values().fail(ns, "invalid namespace '" + pushed +
+                          "' (segments of letters, digits and '_', not starting with a digit)");
+  }
+  scope_.ros_namespace = pushed;
+}
+
+// ROS 2's GroupAction: `- group: [entries]` or `- group: {scoped, forwarding, keep, if, unless,
+// children: [entries]}`. Scoped (the default), what the children set ends with the group;
+// forwarding: false starts the children with no variables and no namespace but those in `keep`.
+void LaunchParser::parse_group(const YAML::Node& body) {
+  bool scoped = true;
+  bool forwarding = true;
+  std::vector<std::pair<std::string, std::string>> keep;
+  if (body.IsMap()) {
+    values().check_keys(body, "group",
+                        {"scoped", "forwarding", "keep", "children", "if", "unless"});
+    if (!values().enabled(body)) {
+      return;
+    }
+    if (const YAML::Node v = values().child(body, "scoped", false)) {
+      scoped = values().boolean(v, "scoped");
+    }
+    if (const YAML::Node v = values().child(body, "forwarding", false)) {
+      forwarding = values().boolean(v, "forwarding");
+      if (!forwarding && !scoped) {
+        values().fail(v, "forwarding: false needs a scoped group (scoped: true)");
+      }
+    }
+    if (const YAML::Node k = values().child(body, "keep", false)) {
+      keep = include_args(k, "keep");  // evaluated before the group clears anything, as in ROS 2
+    }
+  } else if (!body.IsSequence()) {
+    values().fail(body, "'group' needs a list of entries or a map with 'children'");
+  }
+  // (YAML::Node's assignment writes through to the node, hence one initialisation here.)
+  const YAML::Node children = body.IsMap() ? values().child(body, "children", true) : body;
+  const auto saved_vars = subst_.vars();
+  const NodeScope saved_scope = scope_;
+  const bool saved_nested = std::exchange(nested_, true);
+  if (!forwarding) {
+    subst_.replace_vars({});
+    scope_ = {};
+  }
+  for (const auto& [name, value] : keep) {
+    subst_.set_var(name, value);
+  }
+  parse_entries(children, "children");
+  nested_ = saved_nested;
+  if (scoped) {
+    subst_.replace_vars(saved_vars);
+    scope_ = saved_scope;
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> LaunchParser::include_args(
+    const YAML::Node& args, const std::string& entry) const {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (args.IsMap()) {
+    for (auto it = args.begin(); it != args.end(); ++it) {
+      out.emplace_back(values().scalar(it->first, "argument name"),
+                       values().scalar(it->second, "argument value"));
+    }
+    return out;
+  }
+  return values().pair_list(args, entry, "name", "value");
+}
+
+// ROS 2's IncludeLaunchDescription: the arguments become variables of the current scope, then
+// the file's entries run in that scope. vtt refuses an argument the file does not declare (a
+// typo would otherwise be ignored) and files that are not YAML launch files.
+void LaunchParser::parse_include(const YAML::Node& n) {
+  values().check_keys(n, "include", {"file", "arg", "if", "unless"});
+  if (!values().enabled(n)) {
     return;
   }
-  NodeDescription node;
-  node.where = {file_, at.line + 1};
-  node.exec = scalar(child(n, "exec", true), "exec");
-  if (node.exec.empty()) {
-    fail(child(n, "exec", true), "'exec' is empty");
+  const YAML::Node file_node = values().child(n, "file", true);
+  const std::string given = values().scalar(file_node, "include file");
+  if (!given.ends_with(".yaml") && !given.ends_with(".yml")) {
+    values().fail(file_node, "only YAML launch files can be included, not '" + given + "'");
   }
-  if (const YAML::Node pkg = child(n, "pkg", false)) {
-    node.pkg = scalar(pkg, "pkg");
+  const fs::path path =
+      fs::path(given).is_absolute() ? fs::path(given) : fs::path(subst_.launch_dir()) / given;
+  const YAML::Node args_node = values().child(n, "arg", false);
+  const auto args = args_node ? include_args(args_node, "arg")
+                              : std::vector<std::pair<std::string, std::string>>{};
+  for (const auto& [name, value] : args) {
+    subst_.set_var(name, value);
   }
-  if (const YAML::Node name = child(n, "name", false)) {
-    node.name = scalar(name, "name");
-    if (!valid_ros_name(node.name)) {
-      fail(name, "invalid node name '" + node.name +
-                     "' (letters, digits and '_', not starting with a digit)");
-    }
-  }
-  if (const YAML::Node ns = child(n, "namespace", false)) {
-    node.ros_namespace = normalize_namespace(scalar(ns, "namespace"));
-  }
-  parse_node_lists(n, node);
-  parse_node_options(n, node);
-  check_unique_name(node, n, at);
-  desc_.nodes.push_back(std::move(node));
-}
-
-void LaunchParser::parse_node_lists(const YAML::Node& n, NodeDescription& node) {
-  if (const YAML::Node args = child(n, "args", false)) {
-    node.args = words(args, "args");
-  }
-  if (const YAML::Node params = child(n, "param", false)) {
-    parse_params(params, "", node);
-  }
-  if (const YAML::Node remaps = child(n, "remap", false)) {
-    if (!remaps.IsSequence()) {
-      fail(remaps, "'remap' must be a list of {from, to}");
-    }
-    for (const YAML::Node& r : remaps) {
-      check_keys(r, "remap", {"from", "to"});
-      node.remaps.push_back(
-          {scalar(child(r, "from", true), "remap from"), scalar(child(r, "to", true), "remap to")});
-    }
-  }
-  if (const YAML::Node env = child(n, "env", false)) {
-    if (!env.IsSequence()) {
-      fail(env, "'env' must be a list of {name, value}");
-    }
-    for (const YAML::Node& e : env) {
-      check_keys(e, "env", {"name", "value"});
-      node.env.push_back({scalar(child(e, "name", true), "env name"),
-                          scalar(child(e, "value", true), "env value")});
+  const auto declared = parse_included_file(path.lexically_normal().string(), file_node);
+  for (const auto& [name, value] : args) {
+    if (!declared.contains(name)) {
+      std::string what = "argument '";
+      what.append(name).append("' is not declared by ").append(given);
+      values().fail(args_node, what.append(" (declared: ").append(joined_keys(declared)) + ")");
     }
   }
 }
 
-void LaunchParser::parse_node_options(const YAML::Node& n, NodeDescription& node) {
-  if (const YAML::Node v = child(n, "respawn", false)) {
-    node.respawn = boolean(v, "respawn");
+std::map<std::string, std::string> LaunchParser::parse_included_file(const std::string& path,
+                                                                     const YAML::Node& at) {
+  if (std::find(include_chain_.begin(), include_chain_.end(), path) != include_chain_.end()) {
+    values().fail(at, "'" + path + "' includes itself (through " + include_chain_.back() + ")");
   }
-  if (const YAML::Node v = child(n, "respawn_delay", false)) {
-    node.respawn_delay_s = number(v, "respawn_delay", 0.0);
+  if (include_chain_.size() >= kMaxIncludeDepth) {
+    values().fail(at, "includes nested deeper than " + std::to_string(kMaxIncludeDepth));
   }
-  if (const YAML::Node v = child(n, "respawn_max_retries", false)) {
-    const double r = number(v, "respawn_max_retries", -1.0);
-    if (r != std::floor(r) || r > 1e6) {
-      fail(v, "respawn_max_retries must be a whole number (or -1 for unlimited)");
-    }
-    node.respawn_max_retries = static_cast<int>(r);
+  std::string text;
+  try {
+    text = read_whole_file(path);
+  } catch (const LaunchError& e) {
+    values().fail(at, e.what());
   }
-  if (const YAML::Node v = child(n, "output", false)) {
-    const std::string out = scalar(v, "output");
-    if (out == "screen") {
-      node.output = OutputMode::kScreen;
-    } else if (out == "log") {
-      node.output = OutputMode::kLog;
-    } else if (out == "both") {
-      node.output = OutputMode::kBoth;
-    } else {
-      fail(v, "output must be screen, log or both, not '" + out + "'");
-    }
+  const std::string from = values().where(at);
+  FileState outer = std::exchange(file_, FileState{ValueReader(path, subst_), {}, true});
+  const std::string outer_dir = subst_.launch_dir();
+  const bool outer_nested = std::exchange(nested_, true);
+  subst_.set_launch_dir(parent_dir(path));
+  include_chain_.push_back(path);
+  try {
+    parse_document(text);
+  } catch (const LaunchError& e) {
+    throw LaunchError(std::string(e.what()) + " (included from " + from + ")");
   }
-  if (const YAML::Node v = child(n, "on_exit", false)) {
-    const std::string action = scalar(v, "on_exit");
-    if (action != "shutdown") {
-      fail(v, "on_exit supports only 'shutdown', not '" + action + "'");
-    }
-    node.on_exit_shutdown = true;
-    if (node.respawn) {
-      fail(v, "a node cannot both respawn and shut the launch down on exit");
-    }
-  }
-  if (const YAML::Node v = child(n, "dds", false)) {
-    const std::string dds = scalar(v, "dds");
-    if (dds != "fastdds" && dds != "cyclonedds") {
-      fail(v, "dds must be fastdds or cyclonedds, not '" + dds + "'");
-    }
-    node.dds = dds;
-  }
-  if (const YAML::Node v = child(n, "launch-prefix", false)) {
-    node.launch_prefix = words(v, "launch-prefix");
-  }
-  if (const YAML::Node v = child(n, "ros_args", false)) {
-    node.ros_args = words(v, "ros_args");
-  }
-}
-
-void LaunchParser::parse_params(const YAML::Node& list, const std::string& prefix,
-                                NodeDescription& node) {
-  if (!list.IsSequence()) {
-    fail(list, "'param' must be a list of {name, value}, {name, param: [...]} or {from: FILE}");
-  }
-  for (const YAML::Node& p : list) {
-    check_keys(p, "param", {"name", "value", "param", "from"});
-    if (const YAML::Node from = child(p, "from", false)) {
-      if (p.size() != 1) {
-        fail(p, "a {from: FILE} parameter entry takes no other keys");
-      }
-      node.param_files.push_back(scalar(from, "param file"));
-      continue;
-    }
-    const std::string name = prefix + scalar(child(p, "name", true), "param name");
-    const YAML::Node value = child(p, "value", false);
-    const YAML::Node nested = child(p, "param", false);
-    if (value && nested) {
-      fail(p, "parameter '" + name + "' has both 'value' and nested 'param'");
-    }
-    if (nested) {
-      parse_params(nested, name + ".", node);
-    } else if (value) {
-      node.params.push_back({name, param_value(value)});
-    } else {
-      fail(p, "parameter '" + name + "' needs 'value' (or nested 'param')");
-    }
-  }
-}
-
-// Parameter values use ROS 2's `-p name:=value` syntax, which is YAML: lists become
-// "[a, b]" and a quoted scalar stays a string.
-std::string LaunchParser::param_value(const YAML::Node& v) {
-  if (v.IsSequence()) {
-    std::string out = "[";
-    for (const YAML::Node& item : v) {
-      if (!item.IsScalar()) {
-        fail(item, "parameter list items must be scalars");
-      }
-      out += (out.size() > 1 ? ", " : "") + param_value(item);
-    }
-    return out + "]";
-  }
-  const std::string s = scalar(v, "parameter value");
-  return v.Tag() == "!" ? yaml_single_quote(s) : s;
+  include_chain_.pop_back();
+  subst_.set_launch_dir(outer_dir);
+  nested_ = outer_nested;
+  return std::exchange(file_, std::move(outer)).declared_args;
 }
 
 void LaunchParser::check_unique_name(const NodeDescription& node, const YAML::Node& n,
@@ -330,176 +314,25 @@ void LaunchParser::check_unique_name(const NodeDescription& node, const YAML::No
   const std::string full = node.ros_namespace + "/" + node.name;
   const auto it = node_names_.find(full);
   if (it != node_names_.end()) {
-    fail(n, "node name '" + full + "' already used at " + it->second);
+    values().fail(n, "node name '" + full + "' already used at " + it->second);
   }
-  node_names_[full] = file_ + ":" + std::to_string(at.line + 1);
+  node_names_[full] = values().file() + ":" + std::to_string(at.line + 1);
 }
 
 void LaunchParser::check_overrides_used() const {
   for (const auto& [name, value] : options_.arg_overrides) {
-    if (declared_args_.count(name) == 0) {
+    if (!all_declared_args_.contains(name)) {
       std::string known;
-      for (const auto& [d, w] : declared_args_) {
+      for (const auto& d : all_declared_args_) {
         known.append(known.empty() ? "" : ", ").append(d);
       }
-      std::string msg = file_;
+      std::string msg = desc_.file;
       msg.append(": launch argument '").append(name).append(":=").append(value);
       msg.append("' given on the command line is not declared (declared: ");
       msg.append(known.empty() ? "none" : known).append(")");
       throw LaunchError(msg);
     }
   }
-}
-
-std::string LaunchParser::where(const YAML::Node& n) const {
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) {
-    return file_;
-  }
-  return file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-}
-
-void LaunchParser::fail(const YAML::Node& n, const std::string& what) const {
-  throw LaunchError(where(n) + ": " + what);
-}
-
-void LaunchParser::check_keys(const YAML::Node& n, const std::string& entry,
-                              std::initializer_list<const char*> allowed) const {
-  if (!n.IsMap()) {
-    fail(n, "'" + entry + "' must be a map");
-  }
-  std::set<std::string> seen;
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    bool ok = false;
-    std::string list;
-    for (const char* a : allowed) {
-      ok = ok || key == a;
-      list.append(list.empty() ? "" : ", ").append(a);
-    }
-    if (!ok) {
-      std::string msg = "unknown key '";
-      msg.append(key).append("' in '").append(entry).append("' (allowed: ").append(list);
-      fail(it->first, msg + ")");
-    }
-    if (!seen.insert(key).second) {
-      std::string msg = "key '";
-      msg.append(key).append("' given twice in '").append(entry);
-      fail(it->first, msg + "'");
-    }
-  }
-}
-
-YAML::Node LaunchParser::child(const YAML::Node& n, const char* key, bool required) const {
-  YAML::Node c = n[key];
-  if (!c && required) {
-    fail(n, std::string("missing required key '") + key + "'");
-  }
-  return c;
-}
-
-std::string LaunchParser::scalar(const YAML::Node& n, const std::string& what) const {
-  if (!n.IsScalar()) {
-    fail(n, what + " must be a single value (a string or number), not a " +
-                (n.IsSequence() ? "list"
-                 : n.IsMap()    ? "map"
-                                : "null"));
-  }
-  try {
-    return subst_.resolve(n.Scalar());
-  } catch (const LaunchError& e) {
-    fail(n, what + ": " + e.what());
-  }
-}
-
-bool LaunchParser::boolean(const YAML::Node& n, const std::string& what) const {
-  const std::string s = scalar(n, what);
-  if (s == "true" || s == "True" || s == "TRUE" || s == "1") {
-    return true;
-  }
-  if (s == "false" || s == "False" || s == "FALSE" || s == "0") {
-    return false;
-  }
-  fail(n, what + " must be true or false, not '" + s + "'");
-}
-
-double LaunchParser::number(const YAML::Node& n, const std::string& what, double min) const {
-  const std::string s = scalar(n, what);
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v) || v < min) {
-    fail(n, what + " must be a finite number >= " + std::to_string(static_cast<int>(min)) +
-                ", not '" + s + "'");
-  }
-  return v;
-}
-
-std::vector<std::string> LaunchParser::words(const YAML::Node& n, const std::string& what) const {
-  std::vector<std::string> out;
-  if (n.IsSequence()) {
-    for (const YAML::Node& a : n) {
-      out.push_back(scalar(a, what + " entry"));
-    }
-    return out;
-  }
-  try {
-    return split_shell_words(scalar(n, what));
-  } catch (const LaunchError& e) {
-    fail(n, e.what());
-  }
-}
-
-// ROS 2's `if:`/`unless:` attributes: the node is skipped when the condition says so.
-bool LaunchParser::enabled(const YAML::Node& n) const {
-  bool on = true;
-  if (const YAML::Node c = child(n, "if", false)) {
-    on = on && boolean(c, "if");
-  }
-  if (const YAML::Node c = child(n, "unless", false)) {
-    on = on && !boolean(c, "unless");
-  }
-  return on;
-}
-
-std::vector<std::string> split_shell_words(const std::string& text) {
-  std::vector<std::string> words;
-  std::string word;
-  bool in_word = false;
-  char quote = 0;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quote != 0) {
-      if (c == quote) {
-        quote = 0;
-      } else if (c == '\\' && quote == '"' && i + 1 < text.size()) {
-        word += text[++i];
-      } else {
-        word += c;
-      }
-    } else if (c == '\'' || c == '"') {
-      quote = c;
-      in_word = true;
-    } else if (c == '\\' && i + 1 < text.size()) {
-      word += text[++i];
-      in_word = true;
-    } else if (std::isspace(static_cast<unsigned char>(c)) != 0) {
-      if (in_word) {
-        words.push_back(word);
-        word.clear();
-        in_word = false;
-      }
-    } else {
-      word += c;
-      in_word = true;
-    }
-  }
-  if (quote != 0) {
-    throw LaunchError(std::string("unterminated ") + quote + " quote in '" + text + "'");
-  }
-  if (in_word) {
-    words.push_back(word);
-  }
-  return words;
 }
 
 }  // namespace vtt::launch

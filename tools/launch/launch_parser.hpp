@@ -1,17 +1,14 @@
 #pragma once
-// Reads a launch file in the ROS 2 YAML launch subset described in bringup/README.md.
+// Reads a launch file in the ROS 2 YAML launch subset described in bringup/README.md, with the
+// files it includes.
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
-#include "launch/launch_description.hpp"
+#include "launch/node_entry.hpp"  // NodeScope, ValueReader, LaunchDescription, YAML::Node
 #include "launch/substitution.hpp"
-
-namespace YAML {
-class Node;
-struct Mark;
-}  // namespace YAML
 
 namespace vtt::launch {
 
@@ -22,8 +19,15 @@ struct ParseOptions {
   Substitutor::EnvLookup env;                        ///< empty: the process environment
 };
 
-/// Parses one launch file. Every error throws LaunchError whose message starts with
-/// "file:line:column: " and says what is wrong (unknown keys included).
+/// Parses one launch file and what it includes. Every error throws LaunchError whose message
+/// starts with "file:line:column: " and says what is wrong (unknown keys included); an error in
+/// an included file names that file and ends with where it was included from.
+///
+/// Scoping follows ROS 2 launch: `arg`, `let` and `push-ros-namespace` hold until the end of the
+/// enclosing scoped `group` (or of the launch); `include` is not a scope of its own, so its `arg`
+/// values and what the included file sets stay visible after it unless a group encloses it. An
+/// `arg` whose variable is already set (command line, the include's `arg`, an enclosing scope)
+/// keeps that value; its default is used otherwise.
 class LaunchParser {
  public:
   /// `file` is used in messages and for $(dirname).
@@ -35,42 +39,44 @@ class LaunchParser {
   [[nodiscard]] LaunchDescription parse_text(const std::string& text);
 
  private:
-  void parse_root(const YAML::Node& root);
+  /// What belongs to the file being read: its name (messages, $(dirname)) and its `arg`s.
+  struct FileState {
+    ValueReader values;
+    std::map<std::string, std::string> declared_args;  ///< name -> where declared
+    bool included = false;
+  };
+
+  void parse_document(const std::string& text);
+  void parse_entries(const YAML::Node& list, const std::string& key);
   void parse_entry(const YAML::Node& entry);
   void parse_arg(const YAML::Node& n);
   void parse_let(const YAML::Node& n);
   void parse_set_env(const YAML::Node& n);
   void parse_node(const YAML::Node& n, const YAML::Mark& at);
-  void parse_node_lists(const YAML::Node& n, NodeDescription& node);
-  void parse_node_options(const YAML::Node& n, NodeDescription& node);
-  void parse_params(const YAML::Node& list, const std::string& prefix, NodeDescription& node);
-  std::string param_value(const YAML::Node& v);
+  void parse_push_namespace(const YAML::Node& n);
+  void parse_group(const YAML::Node& body);
+  void parse_include(const YAML::Node& n);
+  /// An include's `arg` or a group's `keep` (`entry`): a list of {name, value} or a map
+  /// name -> value, resolved here.
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> include_args(
+      const YAML::Node& args, const std::string& entry) const;
+  /// Parses `path` in the current scope; returns the names of the `arg`s it declares.
+  std::map<std::string, std::string> parse_included_file(const std::string& path,
+                                                         const YAML::Node& at);
   void check_unique_name(const NodeDescription& node, const YAML::Node& n, const YAML::Mark& at);
   void check_overrides_used() const;
 
-  [[nodiscard]] std::string where(const YAML::Node& n) const;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const;
-  void check_keys(const YAML::Node& n, const std::string& entry,
-                  std::initializer_list<const char*> allowed) const;
-  [[nodiscard]] YAML::Node child(const YAML::Node& n, const char* key, bool required) const;
-  [[nodiscard]] std::string scalar(const YAML::Node& n, const std::string& what) const;
-  [[nodiscard]] bool boolean(const YAML::Node& n, const std::string& what) const;
-  [[nodiscard]] double number(const YAML::Node& n, const std::string& what, double min) const;
-  /// A word list given as a YAML list (taken as is) or a string (split like a shell).
-  [[nodiscard]] std::vector<std::string> words(const YAML::Node& n, const std::string& what) const;
-  [[nodiscard]] bool enabled(const YAML::Node& n) const;
+  [[nodiscard]] const ValueReader& values() const { return file_.values; }
 
-  std::string file_;
   ParseOptions options_;
   Substitutor subst_;
+  FileState file_;
+  NodeScope scope_;                                ///< namespace and env of the current group
+  bool nested_ = false;                            ///< inside a group or an included file
+  std::vector<std::string> include_chain_;         ///< absolute paths, to refuse a cycle
+  std::set<std::string> all_declared_args_;        ///< in every file read
+  std::map<std::string, std::string> node_names_;  ///< full name -> where declared
   LaunchDescription desc_;
-  std::map<std::string, std::string> declared_args_;  ///< name -> where declared
-  std::map<std::string, std::string> node_names_;     ///< full name -> where declared
 };
-
-/// Splits a ROS 2 `args:` string into words: whitespace separates, '...' and "..." group,
-/// backslash escapes the next character (like Python's shlex, which ROS 2 uses).
-/// Throws LaunchError on an unterminated quote.
-[[nodiscard]] std::vector<std::string> split_shell_words(const std::string& text);
 
 }  // namespace vtt::launch

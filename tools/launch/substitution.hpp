@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace vtt::launch {
 
@@ -28,6 +29,12 @@ class Substitutor {
   /// True when $(var name) is defined.
   [[nodiscard]] bool has_var(const std::string& name) const;
   [[nodiscard]] const std::map<std::string, std::string>& vars() const { return vars_; }
+  /// Replaces every variable at once (a launch `group` restores its parent's on the way out).
+  void replace_vars(std::map<std::string, std::string> vars) { vars_ = std::move(vars); }
+
+  /// The folder $(dirname) answers: the file being read (an `include` switches it).
+  [[nodiscard]] const std::string& launch_dir() const { return launch_dir_; }
+  void set_launch_dir(std::string dir) { launch_dir_ = std::move(dir); }
 
   /// Returns `text` with every substitution replaced.
   [[nodiscard]] std::string resolve(std::string_view text) const;

@@ -10,6 +10,8 @@ target_compile_definitions(vtt_launch_test_support PUBLIC
 vtt_add_test(vtt_launch_run_test
   SOURCES launch_run_test.cpp
   LIBS vtt_launch_test_support LABELS integration TIMEOUT 120)
+# The dry run of bringup/two_robots.launch.yaml reads the source tree's bringup/ and config/.
+target_compile_definitions(vtt_launch_run_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtt_add_test(vtt_launch_shutdown_test
   SOURCES launch_shutdown_test.cpp
   LIBS vtt_launch_test_support LABELS integration TIMEOUT 180)

@@ -44,6 +44,48 @@ TEST_F(LaunchTest, DryRunPrintsResolvedCommandLines) {
   EXPECT_EQ(last_->err().find("process started"), std::string::npos);  // nothing was started
 }
 
+// bringup/two_robots.launch.yaml: each robot is one include of demo.launch.yaml inside a group
+// that pushes its namespace; stand-in executables of the three node names make the check
+// independent of what else is built.
+TEST_F(LaunchTest, DryRunOfTwoRobotsPutsEachIncludeInItsNamespace) {
+  std::filesystem::create_directories(dir_.file("bin"));
+  for (const char* exe : {"vtt_planner", "vtt_tracker", "vtt_plant"}) {
+    const std::string path = dir_.write(std::string("bin/") + exe, "#!/bin/sh\n");
+    std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+  }
+  LauncherProcess dry(VTT_LAUNCH_EXE,
+                      {"--dry-run", "--share-dir", VTT_SOURCE_DIR, "--exec-path", dir_.file("bin"),
+                       "seed2:=5", VTT_SOURCE_DIR "/bringup/two_robots.launch.yaml"});
+  ASSERT_EQ(dry.wait(30), 0) << dry.err();
+  const std::string bin = dir_.file("bin/");
+  const std::string scenario =
+      std::string("--scenario ") + VTT_SOURCE_DIR + "/config/scenarios/reference.yaml --dds ";
+  const std::regex command(R"(\[(\w+)-(\d)\] VTT_DDS_VENDOR=(\w+) (\S+) (.*))");
+  std::vector<std::string> seen;
+  std::istringstream lines(dry.out());
+  for (std::string l; std::getline(lines, l);) {
+    std::smatch m;
+    if (!std::regex_match(l, m, command)) {
+      continue;
+    }
+    const std::string ns = m[2].str() < "4" ? "/robot1" : "/robot2";
+    EXPECT_EQ(m[4].str(), bin + "vtt_" + m[1].str()) << l;
+    EXPECT_NE(l.find(scenario + m[3].str() + " --ros-args -r __node:=" + m[1].str() + " -r __ns:=" +
+                     ns + " --params-file " + VTT_SOURCE_DIR + "/config/" + m[1].str() + ".yaml"),
+              std::string::npos)
+        << l;
+    seen.push_back(m[1].str() + ns + " " + m[3].str());
+    if (m[1].str() == "plant") {
+      EXPECT_TRUE(l.ends_with(ns == "/robot1" ? "-p seed:=1" : "-p seed:=5")) << l;
+    }
+  }
+  // robot2 swaps robot1's vendors: every link crosses vendors in both robots.
+  EXPECT_EQ(seen, (std::vector<std::string>{"planner/robot1 fastdds", "tracker/robot1 cyclonedds",
+                                            "plant/robot1 fastdds", "planner/robot2 cyclonedds",
+                                            "tracker/robot2 fastdds", "plant/robot2 cyclonedds"}))
+      << dry.out();
+}
+
 TEST_F(LaunchTest, ChildGetsRosArgsEnvironmentAndVendor) {
   const int status = run(R"(launch:
   - set_env: {name: VTT_TEST_GLOBAL, value: g}

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "launch/launch_error.hpp"
+#include "launch_error_text.hpp"
 
 namespace vtt::launch {
 namespace {
@@ -18,12 +18,7 @@ LaunchDescription parse(const std::string& text, std::map<std::string, std::stri
 
 // The message of the LaunchError that parsing `text` throws ("" if none).
 std::string error_of(const std::string& text, std::map<std::string, std::string> args = {}) {
-  try {
-    (void)parse(text, std::move(args));
-  } catch (const LaunchError& e) {
-    return e.what();
-  }
-  return "";
+  return launch_error_text([&] { return parse(text, args); });
 }
 
 const char* const kFull = R"(launch:
