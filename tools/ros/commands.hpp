@@ -1,5 +1,6 @@
 #pragma once
 // The vtt_ros subcommands, each printing what the ros2 command of the same name prints.
+#include <chrono>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@ namespace vtt::ros_cli {
 struct CommonOptions {
   double spin_time_s = 2.0;     ///< how long to wait for discovery
   bool include_hidden = false;  ///< --include-hidden-topics / --all
+  /// When the command began: --timeout and --duration count from here, discovery included.
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 
 /// Every DDS participant and endpoint discovered (any topic, not only ROS ones).
@@ -25,16 +28,21 @@ struct EchoOptions {
   std::string topic;
   std::string type;      ///< empty: taken from the graph
   int count = 0;         ///< stop after this many messages (0: until interrupted or timeout)
-  double timeout_s = 0;  ///< give up after this long (0: never)
+  double timeout_s = 0;  ///< end this long after the start, discovery included (0: never)
 };
+/// Prints each message as YAML. Without a publisher after the spin time it warns, as ros2 does;
+/// without a type it then waits for a publisher to learn it. 1 when nothing was printed (or
+/// fewer than `count`), 0 otherwise.
 int topic_echo(GraphSession& s, const CommonOptions& o, const EchoOptions& e, std::ostream& out);
 
 struct HzOptions {
   std::string topic;
   std::string type;
   std::size_t window = 10000;  ///< samples in the statistics window (ros2 topic hz's default)
-  double duration_s = 0;       ///< stop after this long (0: until interrupted)
+  double duration_s = 0;       ///< end this long after the start, discovery included (0: never)
 };
+/// Prints the receive rate every second; waits for a publisher as topic_echo does. 1 when
+/// nothing was received.
 int topic_hz(GraphSession& s, const CommonOptions& o, const HzOptions& h, std::ostream& out);
 
 /// Set by SIGINT/SIGTERM: long-running commands stop and print what they have.

@@ -21,9 +21,15 @@ constexpr const char* kHelp = R"(usage: vtt_ros [OPTIONS] COMMAND ...
   topic info [-v] TOPIC           type, publisher/subscription counts; -v per endpoint: node,
                                   type hash, GID, QoS (ros2 topic info -v)
   topic echo TOPIC [TYPE] [--once] [--count N] [--timeout S]
-                                  messages as YAML, "---" after each (ros2 topic echo)
+                                  messages as YAML, "---" after each (ros2 topic echo); ends
+                                  S seconds after the start (discovery included), or on Ctrl-C
   topic hz TOPIC [TYPE] [--window N] [--duration S]
-                                  receive rate, printed every second (ros2 topic hz)
+                                  receive rate, printed every second (ros2 topic hz); ends S
+                                  seconds after the start, or on Ctrl-C
+  echo and hz: without a publisher after the spin time they warn ("WARNING: topic [/x] does
+  not appear to be published yet"); with TYPE they then subscribe with the default QoS, without
+  it they wait for a publisher to learn the type. node info and topic info wait the spin time,
+  then up to 10 s more for the node or topic named.
 
 options:
   --dds VENDOR        fastdds | cyclonedds (default: VTT_DDS_VENDOR, RMW_IMPLEMENTATION, cyclonedds)
@@ -32,7 +38,8 @@ options:
   --spin-time S       how long to wait for discovery (default 2)
   -a, --include-hidden  also show hidden nodes and topics (names starting with '_')
   -h, --help          this text
-Exit status: 0 on success, 1 when the node/topic is not found or nothing arrived, 2 on bad use.
+Exit status: 0 on success, 1 when the node/topic is not found or nothing arrived (echo: fewer
+than --count messages, or none), 2 on bad use.
 )";
 
 struct Args {

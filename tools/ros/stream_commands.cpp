@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -32,32 +33,71 @@ struct TopicTarget {
   std::vector<ros2::DiscoveredEndpoint> writers;
 };
 
-TopicTarget find_target(GraphSession& s, const CommonOptions& o, const std::string& topic,
-                        const std::string& type) {
+// `seconds` after the command began; never for 0.
+Clock::time_point deadline_after(const CommonOptions& o, double seconds) {
+  return seconds > 0 ? o.started + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(seconds))
+                     : Clock::time_point::max();
+}
+
+// Waits for a publisher of `topic`: it decides the type (when not given) and the QoS to request.
+// After the spin time without one, warns as ros2 does; with the type given it then subscribes
+// with the default QoS, as ros2 does, and without it keeps waiting until `deadline` (nullopt
+// then, or on a signal). `command` is "echo" or "hz", for the hint.
+std::optional<TopicTarget> find_target(GraphSession& s, const CommonOptions& o,
+                                       const std::string& topic, const std::string& type,
+                                       Clock::time_point deadline, const char* command) {
+  if (!type.empty() && !ros2::is_raw_type(type)) {  // bad use: say so before any waiting
+    std::string known;
+    for (const auto& k : ros2::raw_types()) {
+      known += (known.empty() ? "" : ", ") + k;
+    }
+    throw std::invalid_argument("message type '" + type +
+                                "' is not one vtt carries (known: " + known + ")");
+  }
   TopicTarget t{dds_topic_of(topic), type, {}};
-  // Wait for a publisher: it decides the type and the QoS to request (a loaded machine can take
-  // seconds to discover it, hence the margin over the spin time).
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.spin_time_s + 10.0);
+  const auto warn_at = std::min(deadline, deadline_after(o, o.spin_time_s));
+  bool warned = false;
   while (true) {
-    t.writers.clear();
     for (const auto& e : s.snapshot().endpoints) {
       if (e.is_writer && e.dds_topic == t.dds_topic) {
         t.writers.push_back(e);
       }
     }
-    if (!t.writers.empty() || Clock::now() >= deadline || g_stop != 0) {
+    if (!t.writers.empty()) {
       break;
+    }
+    const auto now = Clock::now();
+    if (!warned && now >= warn_at) {
+      warned = true;
+      std::cerr << "WARNING: topic [" << topic << "] does not appear to be published yet\n";
+      if (!type.empty()) {
+        break;
+      }
+      std::cerr << "vtt_ros: waiting for a publisher to learn the type of " << topic
+                << " (or give it: vtt_ros topic " << command << " " << topic << " TYPE)\n";
+    }
+    if (now >= deadline || g_stop != 0) {
+      return std::nullopt;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  if (t.type.empty() && !t.writers.empty()) {
+  if (t.type.empty()) {
     t.type = ros2::dds_type_to_ros(t.writers.front().dds_type);
   }
-  if (t.type.empty()) {
-    throw std::invalid_argument("no publisher on " + topic +
-                                " was discovered: give its type (vtt_ros topic echo TOPIC TYPE)");
-  }
   return t;
+}
+
+// What a waiting command says when it ends without a publisher of an unknown type (nothing
+// more on a signal).
+int no_publisher(const std::string& topic, const char* command) {
+  if (g_stop != 0) {
+    return 1;
+  }
+  std::cerr << "vtt_ros: no publisher of " << topic
+            << " was discovered, so its type is unknown (give it: vtt_ros topic " << command << " "
+            << topic << " TYPE)\n";
+  return 1;
 }
 
 bool wait_or_stop(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
@@ -81,7 +121,12 @@ void install_signal_handlers() {
 }
 
 int topic_echo(GraphSession& s, const CommonOptions& o, const EchoOptions& e, std::ostream& out) {
-  const TopicTarget t = find_target(s, o, e.topic, e.type);
+  const auto deadline = deadline_after(o, e.timeout_s);
+  const std::optional<TopicTarget> found = find_target(s, o, e.topic, e.type, deadline, "echo");
+  if (!found) {
+    return no_publisher(e.topic, "echo");
+  }
+  const TopicTarget& t = *found;
   std::mutex mutex;
   std::condition_variable cv;
   int printed = 0;
@@ -103,21 +148,29 @@ int topic_echo(GraphSession& s, const CommonOptions& o, const EchoOptions& e, st
       },
       dds::TopicNaming::kRaw);
   std::unique_lock lock(mutex);
-  const auto deadline = e.timeout_s > 0
-                            ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                 std::chrono::duration<double>(e.timeout_s))
-                            : Clock::time_point::max();
   wait_or_stop(lock, cv, deadline,
                [&] { return !error.empty() || (e.count > 0 && printed >= e.count); });
   if (!error.empty()) {
     std::cerr << "vtt_ros: " << error << "\n";
     return 1;
   }
-  return e.count > 0 && printed < e.count ? 1 : 0;
+  if (printed == 0 || (e.count > 0 && printed < e.count)) {
+    std::cerr << "vtt_ros: " << printed << " message" << (printed == 1 ? "" : "s") << " on "
+              << e.topic << (e.count > 0 ? " of " + std::to_string(e.count) + " wanted" : "")
+              << "\n";
+    return 1;
+  }
+  return 0;
 }
 
 int topic_hz(GraphSession& s, const CommonOptions& o, const HzOptions& h, std::ostream& out) {
-  const TopicTarget t = find_target(s, o, h.topic, h.type);
+  const auto end = deadline_after(o, h.duration_s);
+  const std::optional<TopicTarget> found = find_target(s, o, h.topic, h.type, end, "hz");
+  if (!found) {
+    out << "received 0 messages\n";
+    return no_publisher(h.topic, "hz");
+  }
+  const TopicTarget& t = *found;
   dds::QosProfile qos;  // ros2 topic hz subscribes best effort: it matches every publisher
   qos.reliability = dds::Reliability::kBestEffort;
   std::mutex mutex;
@@ -134,10 +187,6 @@ int topic_hz(GraphSession& s, const CommonOptions& o, const HzOptions& h, std::o
         ++total;
       },
       dds::TopicNaming::kRaw);
-  const auto end = h.duration_s > 0
-                       ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(h.duration_s))
-                       : Clock::time_point::max();
   auto next_report = Clock::now() + std::chrono::seconds(1);
   while (g_stop == 0 && Clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -192,6 +193,72 @@ TEST_F(Ros2GraphTest, HzMeasuresARate) {
   ASSERT_FALSE(lines.empty());
   EXPECT_TRUE(lines.back().starts_with("received ")) << lines.back();
   EXPECT_NE(lines.back(), "received 0 messages");
+}
+
+// vtt_ros with stderr folded into stdout (where the warnings go), and how long it ran.
+struct Timed {
+  std::vector<std::string> lines;
+  int status = -1;
+  double seconds = 0;
+  bool has(const std::string& text) const {
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  }
+};
+Timed timed_ros(const std::vector<std::string>& args) {
+  std::string command = "exec " VTT_ROS;
+  auto all = dds_args("cyclonedds", kDomain);
+  all.insert(all.end(), {"--spin-time", "1"});
+  all.insert(all.end(), args.begin(), args.end());
+  for (const auto& a : all) {
+    command += " '" + a + "'";
+  }
+  Timed t;
+  const auto start = std::chrono::steady_clock::now();
+  t.lines = run("/bin/sh", {"-c", command + " 2>&1"}, t.status);
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return t;
+}
+
+// Nothing published on the topic: a warning as ros2 gives, the end at --timeout / --duration
+// (discovery included; it used to wait 12 s more, silently), and status 1 as --help says.
+TEST_F(Ros2GraphTest, EchoAndHzWithoutAPublisherWarnAndEndOnTime) {
+  const std::string warning = "WARNING: topic [/vtt/nobody] does not appear to be published yet";
+  const Timed untyped = timed_ros({"topic", "echo", "/vtt/nobody", "--timeout", "3"});
+  EXPECT_EQ(untyped.status, 1) << ::testing::PrintToString(untyped.lines);
+  EXPECT_TRUE(untyped.has(warning)) << ::testing::PrintToString(untyped.lines);
+  EXPECT_TRUE(untyped.has("vtt_ros topic echo /vtt/nobody TYPE"));  // asks for the type
+  EXPECT_GE(untyped.seconds, 3.0);
+  EXPECT_LT(untyped.seconds, 9.0);
+
+  const Timed typed =
+      timed_ros({"topic", "echo", "/vtt/nobody", "vtt_msgs/msg/Tube", "--timeout", "3"});
+  EXPECT_EQ(typed.status, 1) << ::testing::PrintToString(typed.lines);
+  EXPECT_TRUE(typed.has(warning));
+  EXPECT_FALSE(typed.has("TYPE)"));  // the type is known: nothing to ask
+  EXPECT_TRUE(typed.has("0 messages on /vtt/nobody"));
+  EXPECT_GE(typed.seconds, 3.0);
+  EXPECT_LT(typed.seconds, 9.0);
+
+  const Timed hz = timed_ros({"topic", "hz", "/vtt/nobody", "--duration", "3"});
+  EXPECT_EQ(hz.status, 1);
+  EXPECT_TRUE(hz.has(warning));
+  EXPECT_TRUE(hz.has("received 0 messages")) << ::testing::PrintToString(hz.lines);
+  EXPECT_LT(hz.seconds, 9.0);
+
+  const Timed bad = timed_ros({"topic", "echo", "/vtt/nobody", "std_msgs/msg/Nope"});
+  EXPECT_EQ(bad.status, 2);  // bad use, said before any waiting
+  EXPECT_TRUE(bad.has("'std_msgs/msg/Nope' is not one vtt carries"));
+}
+
+// A published topic without --count: messages until --timeout, then status 0.
+TEST_F(Ros2GraphTest, EchoUntilTheTimeoutSucceedsWhenMessagesArrived) {
+  const Timed t = timed_ros({"topic", "echo", "/vtt/pose", "--timeout", "3"});
+  EXPECT_EQ(t.status, 0) << ::testing::PrintToString(t.lines);
+  EXPECT_FALSE(echoed_messages(t.lines).empty());
+  EXPECT_FALSE(t.has("WARNING"));
+  EXPECT_GE(t.seconds, 3.0);
+  EXPECT_LT(t.seconds, 9.0);
 }
 
 }  // namespace
