@@ -1,8 +1,9 @@
-# vtt_bag: rosbag2-style MCAP recorder and player.
+# vtt_bag: rosbag2-style MCAP recorder, player and summary (info).
 if(TARGET vtt::ros2_discovery AND TARGET vtt::ros2_bridge)
   vtt_add_executable(vtt_bag
     SOURCES
       main.cpp
+      bag_info.cpp
       recorder.cpp
       player.cpp
       signals.cpp

@@ -6,6 +6,7 @@
 
 #include "dds/transport/command_line.hpp"
 #include "dds/transport/participant_options.hpp"
+#include "tools/bag/bag_info.hpp"
 #include "tools/bag/player.hpp"
 #include "tools/bag/recorder.hpp"
 #include "tools/bag/signals.hpp"
@@ -16,6 +17,7 @@ constexpr const char* kHelp =
     R"(usage: vtt_bag record -o FILE.mcap (-a | TOPIC...) [--include-hidden]
                       [--duration S] [--max-messages N]
        vtt_bag play FILE.mcap [--topics TOPIC...] [--rate R] [--wait-for-subscribers S]
+       vtt_bag info FILE.mcap
 
 record  subscribes to the topics (all with -a) as their publishers are discovered, with the QoS
         rosbag2 requests (reliable / transient local only if every publisher offers it), and
@@ -24,9 +26,13 @@ record  subscribes to the topics (all with -a) as their publishers are discovere
         after --duration seconds or --max-messages messages.
 play    republishes every message (of the types vtt carries) with the recorded timing, scaled
         by 1/--rate, with the QoS the original publishers offered.
+info    what ros2 bag info prints: file, size, storage, duration, start and end (receive times,
+        local time zone and seconds since the epoch), message count, and per topic its type,
+        message count and serialization format. Checks the file (CRCs, indexes) on the way.
 
 options: --dds VENDOR, --domain ID, --dds-config FILE (as every vtt process), -h/--help.
-Exit status: 0 on success, 1 when nothing was recorded/published, 2 on bad use.
+Exit status: 0 on success, 1 when nothing was recorded/published or the file is unreadable,
+2 on bad use.
 )";
 
 double number(const std::string& text, const std::string& what) {
@@ -115,6 +121,12 @@ int main(int argc, char** argv) {
   }
   vtt::bag::install_signal_handlers();
   try {
+    if (args.size() >= 2 && args[1] == "info") {  // a file only: no DDS participant
+      if (args.size() != 3 || args[2].starts_with("-")) {
+        throw std::invalid_argument("info takes one file: vtt_bag info FILE.mcap");
+      }
+      return vtt::bag::info(args[2], std::cout);
+    }
     auto options = vtt::dds::participant_options_from_environment("vtt_bag");
     vtt::dds::consume_participant_args(args, options);
     return run(args, options);

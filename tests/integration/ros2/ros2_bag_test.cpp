@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "dds/messages/traits.hpp"
 #include "expected_json.hpp"
 #include "ros2/bag/qos_yaml.hpp"
+#include "ros2/bag/rosbag2_writer.hpp"
 #include "ros2/mcap/mcap_reader.hpp"
 #include "ros2/message_definitions.hpp"
 #include "ros2/type_hash.hpp"
@@ -80,6 +83,75 @@ class Ros2BagTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 };
 
+// `vtt_bag info FILE` in UTC, so that the dates do not depend on the machine's time zone.
+std::vector<std::string> bag_info(const std::string& file, int& status) {
+  return run("/bin/sh", {"-c", std::string("TZ=UTC exec ") + VTT_BAG + " info '" + file + "'"},
+             status);
+}
+
+// The line of `lines` that starts with `label`, without it ("" when there is none).
+std::string field(const std::vector<std::string>& lines, const std::string& label) {
+  for (const auto& l : lines) {
+    if (l.starts_with(label)) return l.substr(label.size());
+  }
+  return "";
+}
+
+// A file written with known receive times: every figure of the summary is known in advance.
+TEST_F(Ros2BagTest, InfoShowsTheFiguresOfAFile) {
+  const std::string bag = (dir_ / "known.mcap").string();
+  constexpr std::int64_t kStart = 1'797'000'000'123'456'789;  // Dec 11 2026 14:40:00 UTC
+  {
+    ros2::Rosbag2Writer w(bag);
+    w.add_topic("/vtt/cmd", "vtt_msgs/msg/Command", {});
+    w.add_topic("/vtt/tube", "vtt_msgs/msg/Tube", {});
+    w.add_topic("/vtt/pose", "vtt_msgs/msg/StateEnclosure", {});  // registered, never written
+    const auto& cmd = topics().at("/vtt/cmd").cdr;
+    const auto& tube = topics().at("/vtt/tube").cdr;
+    w.write("/vtt/tube", tube[0], kStart + 1'000'000'000, kStart);
+    w.write("/vtt/cmd", cmd[0], kStart, kStart);
+    w.write("/vtt/cmd", cmd[1], kStart + 2'000'000'000, kStart);
+    w.write("/vtt/cmd", cmd[2], kStart + 2'500'000'001, kStart);
+    w.write("/vtt/tube", tube[1], kStart + 500'000'000, kStart);
+    w.close();
+  }
+  int status = -1;
+  const auto lines = bag_info(bag, status);
+  ASSERT_EQ(status, 0) << ::testing::PrintToString(lines);
+  EXPECT_EQ(field(lines, "Files:             "), "known.mcap");
+  EXPECT_EQ(field(lines, "Storage id:        "), "mcap");
+  EXPECT_EQ(field(lines, "ROS Distro:        "), "unknown");
+  EXPECT_EQ(field(lines, "Duration:          "), "2.500000001s");
+  EXPECT_EQ(field(lines, "Start:             "),
+            "Dec 11 2026 14:40:00.123456789 (1797000000.123456789)");
+  EXPECT_EQ(field(lines, "End:               "),
+            "Dec 11 2026 14:40:02.623456790 (1797000002.623456790)");
+  EXPECT_EQ(field(lines, "Messages:          "), "5");
+  const std::string pad(19, ' ');
+  EXPECT_EQ(field(lines, "Topic information: "),
+            "Topic: /vtt/cmd | Type: vtt_msgs/msg/Command | Count: 3 | Serialization Format: cdr");
+  EXPECT_EQ(field(lines, pad + "Topic: /vtt/tube"),
+            " | Type: vtt_msgs/msg/Tube | Count: 2 | Serialization Format: cdr");
+  EXPECT_EQ(field(lines, pad + "Topic: /vtt/pose"),
+            " | Type: vtt_msgs/msg/StateEnclosure | Count: 0 | Serialization Format: cdr");
+  // The size as rosbag2 rounds it: bytes below 1 KiB, else KiB with one decimal.
+  const auto bytes = static_cast<double>(std::filesystem::file_size(bag));
+  const std::string size = field(lines, "Bag size:          ");
+  std::istringstream in(size);
+  double shown = 0;
+  std::string unit;
+  in >> shown >> unit;
+  ASSERT_TRUE(unit == "KiB" || unit == "B") << size;
+  EXPECT_NEAR(unit == "KiB" ? shown * 1024 : shown, bytes, unit == "KiB" ? 0.05 * 1024 : 0.5)
+      << size;
+
+  // Not an MCAP file: status 1 and what is wrong, no summary.
+  std::ofstream(dir_ / "broken.mcap") << "not mcap";
+  const auto broken = bag_info((dir_ / "broken.mcap").string(), status);
+  EXPECT_EQ(status, 1);
+  EXPECT_TRUE(field(broken, "Messages:").empty());
+}
+
 TEST_F(Ros2BagTest, RecordCheckOracleAndPlay) {
   auto a = start_publisher("fastdds", kDomain, "probe_a", false);
   auto b = start_publisher("cyclonedds", kDomain, "probe_b", true);
@@ -134,6 +206,21 @@ TEST_F(Ros2BagTest, RecordCheckOracleAndPlay) {
     expected_json_text += "]}";
   }
   expected_json_text += "]}\n";
+
+  // vtt_bag info counts what the checker read, topic by topic.
+  const auto info = bag_info(bag, status);
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(field(info, "Messages:          "), std::to_string(file.messages.size()));
+  for (const auto& [topic, messages] : by_topic) {
+    const std::string count = " | Count: " + std::to_string(messages.size()) + " | ";
+    EXPECT_EQ(std::count_if(info.begin(), info.end(),
+                            [&](const std::string& l) {
+                              return l.find("Topic: " + topic + " | ") != std::string::npos &&
+                                     l.find(count) != std::string::npos;
+                            }),
+              1)
+        << topic << ": " << ::testing::PrintToString(info);
+  }
 
   // The independent oracle: @mcap/core reads it, @foxglove/rosmsg2-serialization decodes it.
   if (std::string(VTT_NODE_EXE).empty()) {
