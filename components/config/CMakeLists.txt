@@ -15,6 +15,9 @@ vtt_add_library(config
     ros_names.cpp
     run_main.cpp
     scalar_text.cpp
+    share_dir.cpp
     spelling.cpp
     yaml_loader.cpp
   PUBLIC_LIBS yaml-cpp)
+# share_dir(): the source tree is where a build tree's programs find config/ and bringup/.
+target_compile_definitions(vtt_config PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

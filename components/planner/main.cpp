@@ -26,6 +26,9 @@ Usage: vtt_planner [--scenario FILE] [--save-tube FILE] [--dry-run]
                    [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                    [--ros-args --params-file config/planner.yaml -p name:=value -r from:=to ...]
 
+Without --params-file the node reads its shipped config/planner.yaml (share/vtt/config/ when
+installed): its values are the defaults.
+
 Options:
   --scenario FILE     scenario file (overrides the scenario_file parameter)
   --save-tube FILE    also write the tube to FILE (YAML; components/scenario/tube_file.hpp),
@@ -37,8 +40,9 @@ Options:
   -h, --help          this text
 
 Exit status: 0 a tube was published (then shutdown requested, or exit_after_s passed), 1 no tube
-(timeout, invalid start or goal, start in collision: the reason is printed), 2 bad arguments or
-configuration (file:line: problem).
+(the reason is printed: unsolvable, proved before the search by a paving of the free space;
+timeout, none found within the budget; invalid start or goal; start in collision), 2 bad
+arguments or configuration (file:line: problem).
 )";
 
 int run(int argc, char** argv) {

@@ -24,6 +24,9 @@ Topic names are relative ROS names, shown here in the default namespace: with
 Usage: vtt_plant [--scenario FILE] [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                  [--ros-args --params-file config/plant.yaml -p name:=value -r from:=to ...]
 
+Without --params-file the node reads its shipped config/plant.yaml (share/vtt/config/ when
+installed): its values are the defaults.
+
 Options:
   --scenario FILE     scenario file (overrides the scenario_file parameter)
   --dds VENDOR        DDS implementation (default: $VTT_DDS_VENDOR, $RMW_IMPLEMENTATION, cyclonedds)

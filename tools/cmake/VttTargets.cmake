@@ -17,6 +17,12 @@ function(vtt_add_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE vtt::warnings ${ARG_LIBS})
+  # Each program also as <build>/bin/<program> (a symlink): one folder to put on PATH.
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${name}>
+            ${CMAKE_BINARY_DIR}/bin/$<TARGET_FILE_NAME:${name}>
+    VERBATIM)
 endfunction()
 
 # A gtest executable registered with ctest; LABELS e.g. "unit", "slow", "dds".

@@ -15,6 +15,7 @@
 
 #include "config/argument_error.hpp"
 #include "config/run_main.hpp"
+#include "config/share_dir.hpp"
 #include "dds/transport/command_line.hpp"
 #include "demo_monitor/child_launch.hpp"
 #include "demo_monitor/demo_monitor.hpp"
@@ -63,29 +64,17 @@ and the launch ended cleanly; 1 otherwise; 2 for bad arguments.
 )";
 
 /// Where bringup/ and config/ are, and which vtt_launch to run.
-struct InstallPaths {
-  std::string share_dir;
-  std::string launch_exe;
-};
-
-/// An install has <prefix>/bin/vtt_demo with vtt_launch beside it and <prefix>/share/vtt; a
-/// build tree has no share/vtt there, and then the source tree it was configured from holds
-/// bringup/ and config/, and the build tree's vtt_launch is used.
-const InstallPaths& install_paths() {
-  static const InstallPaths paths = [] {
-    std::error_code ec;
-    const fs::path bin = fs::read_symlink("/proc/self/exe", ec).parent_path();
-    const fs::path share = bin.parent_path() / "share" / "vtt";
-    if (!ec && fs::is_directory(share, ec)) {
-      return InstallPaths{share.lexically_normal().string(), (bin / "vtt_launch").string()};
-    }
-    return InstallPaths{VTT_SOURCE_DIR, VTT_LAUNCH_EXE};
+/// An install runs its own vtt_launch (beside vtt_demo), a build tree the one it built.
+const std::string& launch_exe() {
+  static const std::string exe = [] {
+    const std::optional<std::string> prefix = vtt::config::install_prefix();
+    return prefix ? *prefix + "/bin/vtt_launch" : std::string(VTT_LAUNCH_EXE);
   }();
-  return paths;
+  return exe;
 }
 
 struct DemoOptions {
-  std::string launch_file = install_paths().share_dir + "/bringup/demo.launch.yaml";
+  std::string launch_file = vtt::config::share_dir() + "/bringup/demo.launch.yaml";
   std::string out_dir;
   double timeout_s = 300;
   bool no_launch = false;
@@ -145,7 +134,7 @@ DemoOptions parse(int argc, char** argv) {
   }
   // The project's vendor defaults (1 MB socket buffers, quick discovery) unless told otherwise.
   if (o.participant.config_file.empty()) {
-    o.participant.config_file = install_paths().share_dir + "/config/dds/default.{vendor}.xml";
+    o.participant.config_file = vtt::config::share_dir() + "/config/dds/default.{vendor}.xml";
   }
   if (!(o.timeout_s > 0)) throw ArgumentError(0, "--timeout", "expected a positive number");
   if (o.out_dir.empty()) o.out_dir = default_out_dir();
@@ -168,7 +157,7 @@ std::optional<int> watch(const DemoOptions& o, vtt::demo::DemoMonitor& monitor,
   if (!o.no_launch) {
     std::vector<std::string> args = {"--timeout", std::to_string(o.timeout_s), o.launch_file};
     args.insert(args.end(), o.launch_args.begin(), o.launch_args.end());
-    launch.emplace(install_paths().launch_exe, args);
+    launch.emplace(launch_exe(), args);
   }
   bool forwarded = false;
   auto next_line = Clock::now();
@@ -211,7 +200,7 @@ int run(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   const auto started = Clock::now();
   vtt::demo::DemoMonitor monitor(
-      {o.participant, install_paths().share_dir + "/config/qos/vtt.yaml"});
+      {o.participant, vtt::config::share_dir() + "/config/qos/vtt.yaml"});
   std::cout << "[demo] monitor on " << vtt::dds::to_string(o.participant.vendor) << ", domain "
             << o.participant.domain_id << "; launching " << o.launch_file;
   for (const std::string& a : o.launch_args) std::cout << " " << a;

@@ -47,6 +47,16 @@ TEST(PlannerProcess, DryRunSolvesTheReferenceAndSavesACheckedTube) {
   EXPECT_TRUE(issues.empty()) << issues.front();
 }
 
+TEST(PlannerProcess, WithoutAParameterFileRunsOnTheShippedDefaults) {
+  // The README's command as written: config/planner.yaml's values are the defaults.
+  TempDir dir;
+  const std::string file = dir.file("t.yaml");
+  LauncherProcess p(VTT_PLANNER_EXE, {"--dry-run", "--save-tube", file});
+  EXPECT_EQ(p.wait(60), 0) << p.err();
+  EXPECT_NE(p.out().find("planner: scenario 'reference'"), std::string::npos) << p.out();
+  EXPECT_TRUE(std::filesystem::exists(file)) << p.out();
+}
+
 TEST(PlannerProcess, NoTubeExitsOneAndSaysWhy) {
   struct Case {
     const char* name;
