@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/run_main.hpp"
@@ -208,6 +209,21 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// `v` printed with `format`, or "-" when it is not a number (the median of nothing, a run that
+// did not solve): the figures never show "nan".
+std::string figure(double v, const char* format = "%.2f") {
+  if (!std::isfinite(v)) return "-";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// "median M ms (min A, max B)" of `ms` (not empty).
+std::string time_figures(const std::vector<double>& ms) {
+  const auto [mn, mx] = std::minmax_element(ms.begin(), ms.end());
+  return "median " + figure(median(ms)) + " ms (min " + figure(*mn) + ", max " + figure(*mx) + ")";
+}
+
 void print_ompl_summary(const std::vector<Row>& rows, const Baseline& baseline, std::size_t b,
                         double box_rrt_median_ms) {
   std::vector<double> ms;
@@ -222,13 +238,36 @@ void print_ompl_summary(const std::vector<Row>& rows, const Baseline& baseline, 
     aborted += run.status == "aborted";
     if (std::isfinite(run.check_spacing_m)) check_m = run.check_spacing_m;
   }
-  const auto [mn, mx] = std::minmax_element(ms.begin(), ms.end());
-  std::printf(
-      "%s [%s], not validated, motion checks every %.3f m: solved %d, aborted %d, median %.2f ms "
-      "(min %.2f, max %.2f); ratio of medians box-RRT / this = %.2f\n",
-      baseline.label, baseline.key, check_m, solved, aborted, median(ms),
-      ms.empty() ? std::nan("") : *mn, ms.empty() ? std::nan("") : *mx,
-      box_rrt_median_ms / median(ms));
+  const std::string checks =
+      std::isfinite(check_m) ? ", motion checks every " + figure(check_m, "%.3f") + " m" : "";
+  std::string times = "none solved";
+  if (!ms.empty()) {
+    times = time_figures(ms);
+    const double ratio = box_rrt_median_ms / median(ms);
+    if (std::isfinite(ratio)) times += "; ratio of medians box-RRT / this = " + figure(ratio);
+  }
+  std::printf("%s [%s], not validated%s: solved %d, aborted %d, %s\n", baseline.label, baseline.key,
+              checks.c_str(), solved, aborted, times.c_str());
+}
+
+// "3 timeout, 17 unsolvable": how many seeds ended with each status other than solved.
+std::string unsolved_statuses(const std::vector<Row>& rows) {
+  std::vector<std::pair<std::string, int>> counts;
+  for (const Row& r : rows) {
+    if (r.plan.status == vtt::planning::PlannerStatus::kSolved) continue;
+    const std::string name(to_string(r.plan.status));
+    auto it =
+        std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == name; });
+    if (it == counts.end()) {
+      counts.emplace_back(name, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  std::string out;
+  for (const auto& [name, n] : counts)
+    out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + name;
+  return out;
 }
 
 void print_summary(const std::vector<Row>& rows, const Options& o) {
@@ -244,13 +283,22 @@ void print_summary(const std::vector<Row>& rows, const Options& o) {
     ms.push_back(r.plan_ms);
     it.push_back(static_cast<double>(r.plan.progress.iterations));
   }
-  const auto [mn, mx] = std::minmax_element(ms.begin(), ms.end());
-  std::printf(
-      "\nscenario %s, %zu seeds: box-RRT solved %d, median %.2f ms (min %.2f, max %.2f), "
-      "median %.0f iterations, median %.0f boxes, median mean box width %.3f m, median "
-      "tube duration %.1f s\n",
-      o.scenario.c_str(), rows.size(), solved, median(ms), *mn, *mx, median(it), median(boxes),
-      median(w), median(tube));
+  if (rows.empty()) {
+    std::printf("\nscenario %s: no seeds\n", o.scenario.c_str());
+    return;
+  }
+  const std::string others = unsolved_statuses(rows);
+  const std::string also = others.empty() ? "" : " (" + others + ")";
+  const std::string solved_text = solved == 0 ? "none solved" : "solved " + std::to_string(solved);
+  std::string tubes;
+  if (solved > 0) {
+    tubes = ", median " + figure(median(boxes), "%.0f") + " boxes, median mean box width " +
+            figure(median(w), "%.3f") + " m, median tube duration " + figure(median(tube), "%.1f") +
+            " s";
+  }
+  std::printf("\nscenario %s, %zu seeds: box-RRT %s%s, %s, median %s iterations%s\n",
+              o.scenario.c_str(), rows.size(), solved_text.c_str(), also.c_str(),
+              time_figures(ms).c_str(), figure(median(it), "%.0f").c_str(), tubes.c_str());
   if (!o.ompl) return;
   const std::vector<Baseline> ompl = baselines(o);
   for (std::size_t b = 0; b < ompl.size(); ++b) print_ompl_summary(rows, ompl[b], b, median(ms));
@@ -269,12 +317,15 @@ std::string ompl_statuses(const Row& r) {
 }
 
 void print_row(const Row& r) {
-  std::printf("%6llu %-9s %9.2f %6llu %5zu %5zu %8.2f %8.3f",
-              static_cast<unsigned long long>(r.seed),
-              std::string(to_string(r.plan.status)).c_str(), r.plan_ms,
+  const bool solved = r.plan.status == vtt::planning::PlannerStatus::kSolved;
+  const double none = std::nan("");
+  std::printf("%6llu %-10s %9s %6llu %5zu %5zu %8s %8s", static_cast<unsigned long long>(r.seed),
+              std::string(to_string(r.plan.status)).c_str(), figure(r.plan_ms).c_str(),
               static_cast<unsigned long long>(r.plan.progress.iterations),
-              r.plan.progress.tree_size, r.plan.tube.boxes.size(), r.tube_s, r.max_w_xy);
-  for (const vtt::bench::OmplRun& run : r.ompl) std::printf(" %9.2f", run.plan_ms);
+              r.plan.progress.tree_size, r.plan.tube.boxes.size(),
+              figure(solved ? r.tube_s : none).c_str(),
+              figure(solved ? r.max_w_xy : none, "%.3f").c_str());
+  for (const vtt::bench::OmplRun& run : r.ompl) std::printf(" %9s", figure(run.plan_ms).c_str());
   if (!r.ompl.empty()) std::printf(" %s", ompl_statuses(r).c_str());
   std::printf("\n");
 }
@@ -291,7 +342,7 @@ int run(int argc, char** argv) {
   const std::vector<Baseline> ompl = o.ompl ? baselines(o) : std::vector<Baseline>{};
   std::vector<Row> rows;
   if (!o.json) {
-    std::printf("%6s %-9s %9s %6s %5s %5s %8s %8s", "seed", "status", "plan_ms", "iters", "tree",
+    std::printf("%6s %-10s %9s %6s %5s %5s %8s %8s", "seed", "status", "plan_ms", "iters", "tree",
                 "boxes", "tube_s", "max_w_m");
     for (const Baseline& b : ompl) std::printf(" %9s", b.column);
     std::printf(o.ompl ? " ompl\n" : "\n");

@@ -5,6 +5,7 @@ vtt_add_library(planning
     box_rrt.cpp
     dubins_inclusion_propagator.cpp
     edge_propagator.cpp
+    free_space_paving.cpp
     integrator_edge_propagator.cpp
     planner_status.cpp
     random.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -42,6 +43,34 @@ std::vector<double> default_turn_rates(const ControlBounds& c) {
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("BoxRrt: " + what);
+}
+
+std::string milliseconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f ms", 1e3 * s);
+  return buf;
+}
+
+// The result when the paving separated start and goal.
+PlanResult unsolvable(const ConnectivityResult& c) {
+  PlanResult r;
+  r.status = PlannerStatus::kUnsolvable;
+  r.message = "the goal is not connected to the start (proved by a paving of " +
+              std::to_string(c.boxes) + " boxes in " + milliseconds(c.elapsed_s) + ")";
+  r.connectivity = c;
+  r.elapsed_s = c.elapsed_s;
+  return r;
+}
+
+// What a timeout adds about the paving: whether the search may just need more iterations.
+std::string paving_note(const std::optional<ConnectivityResult>& c) {
+  if (!c) return "";
+  const std::string boxes = std::to_string(c->boxes) + " boxes";
+  if (c->verdict == Connectivity::kJoined) {
+    return "; start and goal are joined in the free space grown by the margin (paving of " + boxes +
+           "): more iterations may find a tube";
+  }
+  return "; a paving of " + boxes + " neither separated nor joined start and goal";
 }
 
 }  // namespace
@@ -120,6 +149,62 @@ BoxRrt::BoxRrt(PlanningProblem problem, BoxRrtParams params,
   step_s_ =
       std::ldexp(std::round(std::ldexp(params_.edge_duration_s / params_.steps_per_edge, 20)), -20);
   require(step_s_ > 0, "edge_duration_s / steps_per_edge below 1 us");
+  world_ = dynamic_cast<const BoxWorldValidityChecker*>(checker_.get());
+  growth_ = proof_growth();
+}
+
+// Why the paving proves that no tube exists (planning/README.md has it in full). A tube this
+// planner returns holds a polyline from a point of the initial box to a point of the goal whose
+// every point p has p +- g inside one of the tube's boxes, each proved inside the workspace and
+// clear of the obstacles; so if no such path exists, no tube does. The boxes of an edge enclose
+// the flow of its start box B under its command and every admissible disturbance, among them
+// none: the exact undisturbed flow from a state of B, translated by any (dx, dy) that keeps the
+// state in B, since the Dubins car's flow commutes with translations of (x, y).
+// - kTrackingMargin: B = n +- margin around the nominal n, so the polyline runs through the exact
+//   undisturbed flow from each n at the step times (each step box holds the segment grown by the
+//   margin), then to the child's nominal n'. joins_child proves that last segment, grown by g,
+//   inside the child's box n' +- margin: g is 1 - 2^-10 of the margin, and the double n' is far
+//   closer than that to the exact end, so joins_child never rejects an edge in practice. A zero
+//   margin proves nothing.
+// - kOpenLoop: every box encloses the flow of the initial box, so the path is the exact flow
+//   from its centre and g is the centre's distance to the box's sides.
+std::optional<PlanarGrowth> BoxRrt::proof_growth() const {
+  if (world_ == nullptr || !bounded(problem_.initial)) return std::nullopt;
+  if (params_.mode == NodeBoxMode::kOpenLoop) {
+    const StateBox& b = problem_.initial;
+    const Eigen::Vector3d c = mid(b);
+    auto inside = [&](int a) {
+      return std::min(rounding::sub_down(c(a), b(a).lower()),
+                      rounding::sub_down(b(a).upper(), c(a)));
+    };
+    return PlanarGrowth{std::max(0.0, inside(0)), std::max(0.0, inside(1))};
+  }
+  constexpr double kShare = 1.0 - 0x1p-10;
+  const PlanarGrowth g{rounding::mul_down(problem_.margin.x, kShare),
+                       rounding::mul_down(problem_.margin.y, kShare)};
+  if (!(g.x > 0) || !(g.y > 0)) return std::nullopt;
+  return g;
+}
+
+bool BoxRrt::joins_child(const StateBox& exact_end, const Eigen::Vector3d& child_nominal) const {
+  if (!growth_ || params_.mode != NodeBoxMode::kTrackingMargin) return true;
+  const StateBox child = margin_box(child_nominal);
+  const Interval x =
+      hull(exact_end(0), Interval(child_nominal(0))) + Interval(-growth_->x, growth_->x);
+  const Interval y =
+      hull(exact_end(1), Interval(child_nominal(1))) + Interval(-growth_->y, growth_->y);
+  return x.subset_of(child(0)) && y.subset_of(child(1));
+}
+
+std::optional<ConnectivityResult> BoxRrt::pave() const {
+  if (!growth_) return std::nullopt;
+  const PlanarBox& w = world_->workspace();
+  for (int a = 0; a < 2; ++a) {
+    if (!w(a).is_bounded() || !(w(a).width() > 0)) return std::nullopt;
+  }
+  const ConnectivityQuery q{w, world_->obstacles(), *growth_, problem_.initial.head<2>(),
+                            problem_.goal.head<2>()};
+  return pave_connectivity(q);
 }
 
 StateBox BoxRrt::margin_box(const Eigen::Vector3d& n) const {
@@ -236,6 +321,9 @@ bool BoxRrt::try_edge(int from, Control c, Extension& out) {
   Node child;
   child.nominal = dubins_nominal_flow(n0, c, steps.back().t1);
   const bool tracked = params_.mode == NodeBoxMode::kTrackingMargin;
+  if (tracked && !joins_child(enclose_dubins_flow(n0, c, steps.back().t1), child.nominal)) {
+    return false;
+  }
   child.box = tracked ? margin_box(child.nominal) : steps.back().at_end;
   // Every node box is an edge's start box (certified states): proved valid, also the last one
   // (which lies in the valid terminal box, so this never rejects a goal edge).
@@ -273,6 +361,10 @@ BoxRrt::Extension BoxRrt::extend(int from, const Eigen::Vector3d& target) {
 
 PlanResult BoxRrt::solve(TerminationCondition termination, const ProgressCallback& progress) {
   if (std::optional<PlanResult> invalid = check_problem()) return *invalid;
+  const std::optional<ConnectivityResult> connectivity = pave();
+  if (connectivity && connectivity->verdict == Connectivity::kSeparated) {
+    return unsolvable(*connectivity);
+  }
   Rng rng(params_.seed);
   tree_.clear();
   integrations_ = 0;
@@ -311,8 +403,10 @@ PlanResult BoxRrt::solve(TerminationCondition termination, const ProgressCallbac
     result.status = PlannerStatus::kTimeout;
     result.message = "no tube within " + std::to_string(p.iterations) + " iterations (" +
                      std::to_string(termination.elapsed_s()) + " s); closest node " +
-                     std::to_string(best_distance_) + " m from the goal";
+                     std::to_string(best_distance_) + " m from the goal" +
+                     paving_note(connectivity);
   }
+  result.connectivity = connectivity;
   result.progress = p;
   result.edges_integrated = integrations_;
   result.elapsed_s = termination.elapsed_s();

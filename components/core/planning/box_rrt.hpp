@@ -6,6 +6,8 @@
 /// enclosure (hulled with the margin box) lies inside the goal and is itself proved valid, so
 /// every tube box, the terminal one included, passed the checker. Before kSolved is reported the
 /// whole tube passes check_tube with the same checker. See plan.hpp for what the tube guarantees.
+/// With a BoxWorldValidityChecker, a free-space paving first tries to prove that no tube exists
+/// (status kUnsolvable; planning/README.md).
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
@@ -14,6 +16,7 @@
 
 #include "core/planning/box_rrt_params.hpp"
 #include "core/planning/edge_propagator.hpp"
+#include "core/planning/free_space_paving.hpp"
 #include "core/planning/plan.hpp"
 #include "core/planning/random.hpp"
 #include "core/planning/termination_condition.hpp"
@@ -82,11 +85,21 @@ class BoxRrt {
   PlanResult build_result(int goal_node, const StateBox& terminal) const;
   // `solved` if its tube passes check_tube with the injected checker, else kTubeCheckFailed.
   PlanResult checked(PlanResult solved) const;
+  // The half-widths every path point keeps clear (planning/README.md); none if not provable.
+  std::optional<PlanarGrowth> proof_growth() const;
+  // The paving of the checker's world (none without a box world or a growth).
+  std::optional<ConnectivityResult> pave() const;
+  // True if the segment from the exact end of the edge (enclosed by exact_end) to the child's
+  // nominal position, grown by the proof's growth, lies in the child's margin box.
+  bool joins_child(const StateBox& exact_end, const Eigen::Vector3d& child_nominal) const;
 
   PlanningProblem problem_;
   BoxRrtParams params_;
   std::shared_ptr<const StateValidityChecker> checker_;
   std::shared_ptr<const EdgePropagator> propagator_;
+  // The checker as a box world (null for other checkers): the world it enforces, for the paving.
+  const BoxWorldValidityChecker* world_ = nullptr;
+  std::optional<PlanarGrowth> growth_;
   std::vector<Control> candidates_;
   double step_s_;
   std::vector<Node> tree_;

@@ -13,6 +13,19 @@ Interval sinc_small(const Interval& w) {
   return 1.0 - w2 / 6.0 + w4 / 120.0 - Interval(0.0, 1.0) * (w6 / 5040.0);
 }
 
+StateBox enclose_dubins_flow(const Eigen::Vector3d& x0, Control c, double t) {
+  const Interval w = Interval(c.u) * Interval(t) / 2.0;
+  // sin(w) / w is tight (a few ulps) whenever 0 is not in w; w holds 0 only for u t = 0 (or an
+  // underflow), where the series is as tight.
+  const Interval sinc = w.contains(0.0) ? sinc_small(w) : sin(w) / w;
+  const Interval chord = Interval(c.v) * Interval(t) * sinc;
+  const Interval mid_heading = Interval(x0(2)) + w;
+  StateBox b;
+  b << Interval(x0(0)) + chord * cos(mid_heading), Interval(x0(1)) + chord * sin(mid_heading),
+      Interval(x0(2)) + Interval(c.u) * Interval(t);
+  return b;
+}
+
 DubinsInclusionPropagator::DubinsInclusionPropagator(ActuationDisturbance disturbance)
     : disturbance_(disturbance) {
   if (!(disturbance.dv >= 0) || !(disturbance.du >= 0) || !std::isfinite(disturbance.dv) ||

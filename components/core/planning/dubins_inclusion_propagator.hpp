@@ -44,4 +44,8 @@ class DubinsInclusionPropagator final : public EdgePropagator {
 /// Enclosure of sin(w)/w over w (precondition: |w| <= 1).
 Interval sinc_small(const Interval& w);
 
+/// Enclosure of the exact undisturbed flow that dubins_nominal_flow approximates in doubles:
+/// the state after t >= 0 seconds from x0 under the constant control c.
+StateBox enclose_dubins_flow(const Eigen::Vector3d& x0, Control c, double t);
+
 }  // namespace vtt::planning

@@ -24,10 +24,12 @@
 /// the final margin box in kTrackingMargin); it lies inside the goal.
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/planning/edge_propagator.hpp"
+#include "core/planning/free_space_paving.hpp"
 #include "core/planning/planner_status.hpp"
 #include "core/tube/tube.hpp"
 
@@ -64,6 +66,9 @@ struct PlanResult {
   PlannerProgress progress;            ///< at the end of the search
   std::uint64_t edges_integrated = 0;  ///< validated edge integrations attempted
   double elapsed_s = 0;  ///< wall-clock search time (for reports, never for decisions)
+  /// The free-space paving run before the search (absent when the planner cannot prove
+  /// unsolvability: a checker other than BoxWorldValidityChecker, or a zero tracking margin).
+  std::optional<ConnectivityResult> connectivity;
 };
 
 }  // namespace vtt::planning

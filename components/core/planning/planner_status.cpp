@@ -16,6 +16,8 @@ std::string_view to_string(PlannerStatus status) noexcept {
       return "start_in_collision";
     case PlannerStatus::kTubeCheckFailed:
       return "tube_check_failed";
+    case PlannerStatus::kUnsolvable:
+      return "unsolvable";
   }
   return "unknown";
 }

@@ -15,10 +15,13 @@ enum class PlannerStatus {
   /// A tube was found but failed the final check_tube (an edge propagator or validity checker
   /// that breaks its contract); no tube is returned.
   kTubeCheckFailed,
+  /// Proved before the search: no continuous path from the start region to the goal keeps the
+  /// tracking margin clear, so no tube exists (free_space_paving.hpp, planning/README.md).
+  kUnsolvable,
 };
 
 /// "solved", "timeout", "invalid_start", "invalid_goal", "start_in_collision",
-/// "tube_check_failed".
+/// "tube_check_failed", "unsolvable".
 std::string_view to_string(PlannerStatus status) noexcept;
 
 }  // namespace vtt::planning

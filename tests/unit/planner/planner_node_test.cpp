@@ -90,19 +90,37 @@ TEST(PlannerNode, SolvedPlanPublishesACheckedTubeSceneAndStatus) {
   std::filesystem::remove(settings.save_tube);
 }
 
-TEST(PlannerNode, NoTubeMeansNoTubeMessageAnErrorStatusAndExitOne) {
-  Scenario s = test::reference_scenario();
-  s.initial = test::state({2.4, 2.6}, {0.9, 1.1}, {1.5, 1.6});
+// Runs the node on `s`, which has no tube: exit one, no tube message, an error status `state`,
+// `why` on stderr; returns stdout.
+std::string expect_no_tube(const Scenario& s, const std::string& state, const std::string& why) {
   Recorder rec;
   PlannerNode node(PlannerSettings{}, s, "/planner", &rec);
   std::ostringstream out, err;
   const std::atomic<bool> stop{true};
   EXPECT_EQ(node.run(stop, out, err), kExitNoTube);
   EXPECT_TRUE(rec.tubes.empty());
-  ASSERT_FALSE(rec.statuses.empty());
+  EXPECT_FALSE(rec.statuses.empty());
+  if (rec.statuses.empty()) return out.str();
   EXPECT_EQ(rec.statuses.back().status.at(0).level, msg::DiagnosticStatus::kError);
-  EXPECT_EQ(value(rec.statuses.back(), status_key::kState), "start_in_collision");
-  EXPECT_NE(err.str().find("no tube: start_in_collision"), std::string::npos) << err.str();
+  EXPECT_EQ(value(rec.statuses.back(), status_key::kState), state);
+  EXPECT_NE(err.str().find(why), std::string::npos) << err.str();
+  return out.str();
+}
+
+TEST(PlannerNode, NoTubeMeansNoTubeMessageAnErrorStatusAndExitOne) {
+  Scenario s = test::reference_scenario();
+  s.initial = test::state({2.4, 2.6}, {0.9, 1.1}, {1.5, 1.6});
+  expect_no_tube(s, "start_in_collision", "no tube: start_in_collision");
+}
+
+TEST(PlannerNode, AWalledOffGoalIsReportedUnsolvableWithoutASearch) {
+  Scenario s = test::reference_scenario();
+  s.obstacles.push_back(test::planar(6.5, 10, 3, 4));  // the walls of unsolvable.yaml
+  s.obstacles.push_back(test::planar(3.5, 5.5, 0, 4));
+  const std::string out = expect_no_tube(
+      s, "unsolvable",
+      "no tube: unsolvable: the goal is not connected to the start (proved by a paving of ");
+  EXPECT_EQ(out.find("iterations, tree"), std::string::npos) << "searched: " << out;
 }
 
 TEST(PlannerNode, SettingsOverrideTheScenario) {

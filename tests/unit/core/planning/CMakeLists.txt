@@ -14,3 +14,11 @@ vtt_add_test(planning_validation_test
   LIBS vtt::planning
   LABELS unit
   TIMEOUT 300)
+
+# The paving's proof of unsolvability against a grid witness, and on the shipped scenario files.
+vtt_add_test(planning_paving_test
+  SOURCES free_space_paving_test.cpp
+  LIBS vtt::planning vtt::scenario
+  LABELS unit
+  TIMEOUT 120)
+target_compile_definitions(planning_paving_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

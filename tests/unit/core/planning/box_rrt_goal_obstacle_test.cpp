@@ -142,7 +142,8 @@ TEST(BoxRrtGoalObstacle, GoalCoveredByAnObstacleIsAStatus) {
   s.obstacles.push_back(planar(7.9, 9.6, 0.4, 2.6));
   s.planner.max_iterations = 2000;
   const PlanResult r = plan(s);
-  EXPECT_EQ(r.status, PlannerStatus::kTimeout) << to_string(r.status);
+  // No free point in the goal: the paving proves it before the search.
+  EXPECT_EQ(r.status, PlannerStatus::kUnsolvable) << to_string(r.status);
   EXPECT_TRUE(r.tube.boxes.empty());
   EXPECT_FALSE(r.message.empty());
 }

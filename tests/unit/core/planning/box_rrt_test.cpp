@@ -86,10 +86,31 @@ TEST(BoxRrt, InvalidStartAndGoal) {
   EXPECT_EQ(plan(s).status, PlannerStatus::kInvalidGoal);
 }
 
-TEST(BoxRrt, UnsolvableTimesOutWithProgress) {
+TEST(BoxRrt, WalledOffGoalIsProvedUnsolvableBeforeTheSearch) {
   Scenario s = reference_scenario();
   s.obstacles.push_back(planar(6.5, 10, 3, 4));  // walls the goal corner off
   s.obstacles.push_back(planar(3.5, 5.5, 0, 4));
+  int reports = 0;
+  BoxRrt planner = make_box_rrt(s);
+  const PlanResult r =
+      planner.solve(make_termination(s.planner), [&](const PlannerProgress&) { ++reports; });
+  EXPECT_EQ(r.status, PlannerStatus::kUnsolvable) << r.message;
+  EXPECT_NE(r.message.find("the goal is not connected to the start (proved by a paving of "),
+            std::string::npos)
+      << r.message;
+  ASSERT_TRUE(r.connectivity.has_value());
+  EXPECT_EQ(r.connectivity->verdict, Connectivity::kSeparated);
+  EXPECT_EQ(r.edges_integrated, 0U);
+  EXPECT_EQ(reports, 0);
+  EXPECT_TRUE(r.tube.boxes.empty());
+}
+
+TEST(BoxRrt, UnreachableGoalHeadingTimesOutWithProgress) {
+  // The goal admits headings [0, 0.3], exactly twice the margin: every terminal box is wider in
+  // heading (the margin box hulled with an end enclosure that grows with the disturbance), so no
+  // tube exists, but the paving of positions cannot tell: timeout.
+  Scenario s = reference_scenario();
+  s.goal(2) = Interval(0, 0.3);
   s.planner.max_iterations = 3000;
   s.planner.progress_every = 1000;
   std::vector<PlannerProgress> seen;
@@ -98,11 +119,14 @@ TEST(BoxRrt, UnsolvableTimesOutWithProgress) {
                                      [&](const PlannerProgress& p) { seen.push_back(p); });
   EXPECT_EQ(r.status, PlannerStatus::kTimeout);
   EXPECT_NE(r.message.find("3000 iterations"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("start and goal are joined"), std::string::npos) << r.message;
+  ASSERT_TRUE(r.connectivity.has_value());
+  EXPECT_EQ(r.connectivity->verdict, Connectivity::kJoined);
   ASSERT_EQ(seen.size(), 3U);  // every 1000 iterations (the last one is also the end)
   EXPECT_EQ(seen[0].iterations, 1000U);
   EXPECT_EQ(seen.back().iterations, 3000U);
   EXPECT_GT(seen.back().tree_size, 10U);
-  EXPECT_GT(seen.back().best_distance_to_goal, 0.0);
+  EXPECT_GE(seen.back().best_distance_to_goal, 0.0);
   for (std::size_t i = 1; i < seen.size(); ++i) {
     EXPECT_GE(seen[i].tree_size, seen[i - 1].tree_size);
     EXPECT_LE(seen[i].best_distance_to_goal, seen[i - 1].best_distance_to_goal);

@@ -24,6 +24,27 @@ StateBox box_around(double x, double y, double th, double rx, double ry, double 
   return b;
 }
 
+TEST(EncloseDubinsFlow, HoldsTheExactFlowAndTheDoubleNominal) {
+  // Against the closed form in long double, over turn rates that make the chord form and the
+  // closed form differ (straight, gentle, |u t / 2| above 1); the enclosure stays a few ulps wide.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> pos(-20, 20), th(-50, 50), u(-2, 2), t(0, 3);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d x0(pos(rng), pos(rng), th(rng));
+    const Control c{0.2 + std::fabs(u(rng)) / 2, k % 10 == 0 ? 0.0 : u(rng)};
+    const double dt = t(rng);
+    const StateBox e = enclose_dubins_flow(x0, c, dt);
+    const Vec3L exact = DubinsCar::flow<long double>(x0.cast<long double>(), c.v, c.u, dt);
+    const Eigen::Vector3d nominal = dubins_nominal_flow(x0, c, dt);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LE(static_cast<long double>(e(i).lower()), exact(i)) << k << " " << i;
+      EXPECT_GE(static_cast<long double>(e(i).upper()), exact(i)) << k << " " << i;
+      EXPECT_LT(std::fabs(nominal(i) - e(i).mid()), 1e-12) << k << " " << i;
+      EXPECT_LT(e(i).width(), 1e-12) << k << " " << i;
+    }
+  }
+}
+
 TEST(SincSmall, EnclosesSincOnAGrid) {
   for (int i = -1000; i <= 1000; ++i) {
     const double w = i / 1000.0;
