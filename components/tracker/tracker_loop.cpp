@@ -86,6 +86,17 @@ void TrackerLoop::warn_deadline_missed(TickOutput& out) {
                          std::to_string(counters_.pose_deadline_misses) + " misses so far)");
 }
 
+void TrackerLoop::restart_after_arrival(TickOutput& out) {
+  // A pose outside the goal after the arrival: a new plant, or the robot was moved to a new
+  // start. A new core tracker on the same tube, as a tracker that has just started: it knows no
+  // command in force (restart_unknown_command_s) and searches the whole tube for the robot.
+  tracker_.emplace(settings_.tracker, Tube(tracker_->tube()), goal_);
+  located_ = false;
+  out.log.push_back(
+      "a pose outside the goal after the arrival (a new plant or a new start): "
+      "tracking the tube again");
+}
+
 void TrackerLoop::locate_first_pose(const StateBox& pose, TickOutput& out) {
   located_ = true;
   // replace_tube with the tracker's own tube: one search of the whole tube; the tracker is new,
@@ -141,6 +152,7 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
     out.warnings.push_back(std::string("malformed pose ignored: ") + e.what());
     return out;
   }
+  if (arrived() && !subset_of(pose, goal_)) restart_after_arrival(out);
   if (!located_) locate_first_pose(pose, out);
   const auto c0 = std::chrono::steady_clock::now();
   tracking::CycleReport r = tracker_->cycle(pose, t_p, t_s);
@@ -187,7 +199,7 @@ msg::DiagnosticArray TrackerLoop::status(const std::string& node_name,
   add(std::string(k::kTubesRefused), std::to_string(counters_.tubes_refused));
   add(std::string(k::kLastRefusal), last_refusal_);
   add(std::string(k::kLastCycleUs), std::to_string(counters_.last_cycle_us));
-  bool troubled = timed_out_;
+  bool troubled = timed_out_ && !arrived();  // silence after the goal: the plant has finished
   if (tracker_) {
     const tracking::TrackerCounters& c = tracker_->counters();
     add(std::string(k::kCycles), std::to_string(c.cycles));

@@ -81,6 +81,7 @@ class TrackerLoop {
 
  private:
   /// Before the first cycle of a tracker: finds the robot's box in the whole tube.
+  void restart_after_arrival(TickOutput& out);
   void locate_first_pose(const StateBox& pose, TickOutput& out);
   /// The once-per-silence warning of a missed pose deadline.
   void warn_deadline_missed(TickOutput& out);

@@ -1,5 +1,5 @@
-# The goal corner is walled off: the planner must end with status timeout (exit code non-zero
-# from vtt_planner), never with a tube.
+# The goal corner is walled off: the planner proves it at once (status unsolvable: the goal is not
+# connected to the start, by a paving of the free space) and exits 1, never with a tube.
 name: unsolvable
 workspace: {x: [0, 10], y: [0, 10]}
 obstacles:

@@ -62,8 +62,9 @@ TEST(PlannerProcess, NoTubeExitsOneAndSaysWhy) {
     const char* name;
     const char* why;
   };
-  for (const Case& c : {Case{"unsolvable", "no tube: timeout"},
-                        Case{"start_in_collision", "no tube: start_in_collision"}}) {
+  for (const Case& c :
+       {Case{"unsolvable", "no tube: unsolvable: the goal is not connected to the start"},
+        Case{"start_in_collision", "no tube: start_in_collision"}}) {
     auto p = planner({"--dry-run", "--scenario", scenario(c.name)});
     EXPECT_EQ(p->wait(120), 1) << c.name << ": " << p->err();
     EXPECT_NE(p->err().find(c.why), std::string::npos) << c.name << ": " << p->err();

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/plant/dubins_plant.hpp"
 #include "core/plant/polyline_tube.hpp"
 #include "core/plant/pose_sensor.hpp"
@@ -51,6 +53,14 @@ Scenario scenario() {
   return s;
 }
 
+msg::StateEnclosure pose_at(double x, double y, double theta, std::uint64_t seq, std::int64_t t) {
+  msg::StateEnclosure pose;
+  pose.header.stamp = plant_node::time_from_ns(t);
+  pose.seq = seq;
+  pose.box = {{x - 0.02, x + 0.02}, {y - 0.02, y + 0.02}, {theta - 0.01, theta + 0.01}};
+  return pose;
+}
+
 double seconds(std::int64_t ns) { return static_cast<double>(ns - kEpoch) * 1e-9; }
 
 TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
@@ -90,16 +100,41 @@ TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
   EXPECT_TRUE(loop.arrived()) << loop.state_text();
   EXPECT_EQ(refused, 0);
   EXPECT_GT(loop.counters().commands, 100U);
-  // Poses stop: after the timeout the loop stops commanding and says so, once.
+  // Poses stop after the goal (the plant has finished): said once, not warned, no trouble.
   TickOutput silent = loop.tick(now + 200'000'000);
   EXPECT_FALSE(silent.command.has_value());
-  ASSERT_EQ(silent.warnings.size(), 1U);
-  EXPECT_NE(silent.warnings.front().find("not commanding"), std::string::npos);
-  EXPECT_TRUE(loop.tick(now + 300'000'000).warnings.empty());
+  EXPECT_TRUE(silent.warnings.empty()) << silent.warnings.front();
+  ASSERT_EQ(silent.log.size(), 1U);
+  EXPECT_NE(silent.log.front().find("the plant has finished"), std::string::npos);
+  EXPECT_TRUE(loop.tick(now + 300'000'000).log.empty());
   EXPECT_EQ(loop.counters().pose_timeouts, 1U);
-  const msg::DiagnosticArray st = loop.status("/tracker", now);
-  ASSERT_EQ(st.status.size(), 1U);
-  EXPECT_EQ(st.status[0].level, msg::DiagnosticStatus::kWarn);
+  EXPECT_EQ(loop.status("/tracker", now).status.at(0).level, msg::DiagnosticStatus::kOk);
+
+  // A new plant at the start (poses outside the goal again): the tube is tracked again.
+  now += 400'000'000;
+  loop.on_pose(pose_at(1.0, 1.0, 1.5707963, 1, now), now + 1'000'000);
+  const TickOutput again = loop.tick(now + 2'000'000);
+  const auto said = [](const TickOutput& o, const std::string& what) {
+    return std::any_of(o.log.begin(), o.log.end(),
+                       [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(said(again, "tracking the tube again")) << loop.state_text();
+  ASSERT_TRUE(again.command.has_value()) << loop.state_text();
+  EXPECT_FALSE(loop.arrived());
+  // It knows no command in force for restart_unknown_command_s (a stop until then), then drives.
+  double v = again.command->v;
+  for (std::uint64_t k = 2; k < 120 && v == 0.0; ++k) {
+    now += kPeriod;
+    loop.on_pose(pose_at(1.0, 1.0, 1.5707963, k, now), now + 1'000'000);
+    const TickOutput o = loop.tick(now + 2'000'000);
+    if (o.command) v = o.command->v;
+  }
+  EXPECT_GT(v, 0.0) << loop.state_text();
+  // Its poses stop before the goal: the loop stops commanding and warns, once.
+  const TickOutput lost = loop.tick(now + 200'000'000);
+  ASSERT_EQ(lost.warnings.size(), 1U);
+  EXPECT_NE(lost.warnings.front().find("not commanding"), std::string::npos);
+  EXPECT_EQ(loop.status("/tracker", now).status.at(0).level, msg::DiagnosticStatus::kWarn);
 }
 
 TEST(TrackerLoop, RefusesATubeTheRobotIsNotInAndAMalformedOne) {
@@ -121,14 +156,6 @@ TEST(TrackerLoop, RefusesATubeTheRobotIsNotInAndAMalformedOne) {
   const std::string near = loop.on_tube(tube_message(corridor(1.05), 4));
   EXPECT_NE(near.find("switched"), std::string::npos) << near;
   EXPECT_TRUE(loop.tick(kEpoch + 1'000'000).command.has_value());
-}
-
-msg::StateEnclosure pose_at(double x, double y, double theta, std::uint64_t seq, std::int64_t t) {
-  msg::StateEnclosure pose;
-  pose.header.stamp = plant_node::time_from_ns(t);
-  pose.seq = seq;
-  pose.box = {{x - 0.02, x + 0.02}, {y - 0.02, y + 0.02}, {theta - 0.01, theta + 0.01}};
-  return pose;
 }
 
 // A tracker respawned in the middle of a run: the robot is far along the tube, beyond the
