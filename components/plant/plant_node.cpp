@@ -205,8 +205,8 @@ bool PlantNode::tick(std::int64_t now, Schedule& due) {
       counts_.max_pose_lateness_ns = std::max(counts_.max_pose_lateness_ns, now - due.pose);
       pose_box = controller_.measure();
       // Published once there is a tube to check commands against: the tracker commands on each
-      // pose, and before the tube reached the plant every command would be refused (the tube
-      // reached the tracker up to 100 ms earlier in the demo).
+      // pose, and before the tube reaches the plant every command would be refused (the tube
+      // may reach the tracker first: BENCHMARKS.md, "Figures behind code comments").
       if (controller_.tube_check().has_tube()) {
         pose = enclosure_message(pose_box, t, settings_.frame_id, ++counts_.poses);
       }

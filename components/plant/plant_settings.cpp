@@ -24,7 +24,7 @@ constexpr double kMaxSeconds = 1e6;
 // A loop period below this would spin a core without doing anything useful.
 constexpr double kMinLoopPeriodS = 1e-4;
 // The disturbance is redrawn every switch period: far shorter would redraw millions of times
-// per pose period (a period of 1e-300 s hung the process).
+// per pose period (a period of 1e-300 s would hang the process).
 constexpr double kMinSwitchPeriodS = 1e-6;
 // Far beyond any negative test (25x); keeps the applied bounds finite.
 constexpr double kMaxDisturbanceScale = 1e3;

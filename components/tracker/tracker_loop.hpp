@@ -21,7 +21,8 @@
 ///
 /// Not thread-safe: the node calls it under one mutex (tracker_node.hpp). The rviz markers of a
 /// cycle are built by take_markers(), not by tick(), so that a caller can send the command first
-/// (building them took tens of microseconds of pose-to-command latency).
+/// (building them first adds to the pose-to-command latency: BENCHMARKS.md, "command from the
+/// pose callback").
 #include <cstdint>
 #include <optional>
 #include <string>

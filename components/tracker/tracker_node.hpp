@@ -3,7 +3,7 @@
 ///
 /// Threads: the pose callback (a vendor delivery thread) runs the cycle for its pose and writes
 /// the command at once, as a ping-pong echo answers from its callback: handing the pose to
-/// another thread cost a wake-up (~35-50 us median on the 2-core machine, BENCHMARKS.md). run()
+/// another thread costs a wake-up (BENCHMARKS.md, "command from the pose callback"). run()
 /// ticks the loop every millisecond for its own clock (pose timeout, a pose that came before
 /// its tube or too late for a command one period after it, of which it takes the newest), the
 /// stop flag and the status, and publishes markers, status and log lines; the

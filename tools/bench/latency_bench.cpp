@@ -244,7 +244,7 @@ void measure_tracker(const LatencyOptions& o, MixResult& r) {
 
 /// The plain ping-pong (echo answering from the callback), then the same with the echo polling
 /// every millisecond like the tracker's loop. One plant peer for both: a third Fast DDS
-/// participant in one process would grow it by ~500 MB (see run_bench).
+/// participant in one process would grow its RSS by hundreds of MB (see run_bench).
 void measure_pingpong(const LatencyOptions& o, MixResult& r) {
   PlantPeer peer(peer_settings(o, r.mix.plant, false));
   for (const int poll_ms : {0, 1}) {
@@ -435,8 +435,9 @@ void pin_to_cpu(pid_t pid, int cpu) {
 }
 
 /// Starts the load, runs ddsperf, then every mix in a process of its own (a third Fast DDS
-/// participant created in one process grew it by ~500 MB, which would pollute the peak RSS of
-/// the later mixes), and copies each mix's output to stdout.
+/// participant created in one process grows its RSS by hundreds of MB, BENCHMARKS.md "Figures
+/// behind code comments", which would pollute the peak RSS of the later mixes), and copies each
+/// mix's output to stdout.
 int run_bench(const LatencyOptions& o) {
   std::optional<ChildProcess> load;
   if (o.load) {

@@ -242,8 +242,8 @@ PeerResult PlantPeer::run(double warmup_s, double duration_s,
     }
     send_pose(counted);
     if (paired_pose_) {
-      // Half a period later: the tracker's answer (~0.4 ms) is long in, the echo's does not
-      // delay the next pose.
+      // Half a period later: the tracker's answer (well under half a period: BENCHMARKS.md,
+      // "Paired ping-pong") is long in, the echo's does not delay the next pose.
       std::this_thread::sleep_until(next + period / 2);
       send_paired_pose(counted);
     }

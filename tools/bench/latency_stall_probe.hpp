@@ -2,9 +2,10 @@
 // Stalls of the machine itself, measured beside the benchmark as cyclictest measures wake-up
 // latency: one thread per CPU, pinned to it, SCHED_FIFO above every benchmark process where
 // allowed, sleeping 1 ms at a time. A wake-up later than the threshold means that CPU ran
-// nothing of ours for that long (this VM stops a CPU for 60-100 ms every few minutes, with no
-// steal time reported). A deadline miss that overlaps such a stall is the machine's, not vtt's:
-// no QoS or code change in the control loop can answer while its CPU does not run.
+// nothing of ours for that long (the development VM stops a CPU for tens of ms every few
+// minutes, with no steal time reported: BENCHMARKS.md, "machine stalls"). A deadline miss that
+// overlaps such a stall is the machine's, not vtt's: no QoS or code change in the control loop
+// can answer while its CPU does not run.
 #include <atomic>
 #include <cstdint>
 #include <mutex>

@@ -36,9 +36,8 @@
 // of 2. Each libm value is widened by kLibmUlps = 4 doubles per side: 4 steps cover 2 ulps of
 // the exact value even when it lies in the binade above (where steps are half as large).
 // Checked, not assumed: the MPFR suite (tests/unit/core/interval) measures the libm error on
-// every sampled point, adversarial ones included, and fails above 1 ulp. Measured maxima on
-// Debian 12 (glibc 2.36, x86_64 FMA variants), slow sweep of ~29 million elementary-function
-// checks: exp 0.507, log 0.511, sin 0.515, cos 0.561, tan 0.682, atan 0.518, atan2 0.518 ulp.
+// every sampled point, adversarial ones included, and fails above 1 ulp (the maxima it prints:
+// BENCHMARKS.md, "libm error").
 // Exact special values stay tight: exp(0) = 1, log(1) = 0, sin(0) = atan(0) = tan(0) = 0,
 // cos(0) = 1, atan2(+0, x > 0) = 0. Results are clamped to the
 // true ranges ([-1, 1]; [0, inf]; +-pi/2 and +-pi with outward bounds of pi).

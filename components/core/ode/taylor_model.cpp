@@ -252,8 +252,8 @@ void tm_mul_add(const TaylorModel& a, const TaylorModel& b, TaylorModel& out) {
   if (&out == &a || &out == &b) throw std::logic_error("tm_mul_add: out aliases an operand");
   const MonomialBasis& basis = a.basis();
   const int size = basis.size();
-  // Deliberately not value-initialised (12 KB of zeroing per call was the dominant cost for
-  // small bases): only the first na / nb (+1) entries are written and then read.
+  // Deliberately not value-initialised (zeroing 12 KB per call would dominate the cost for small
+  // bases): only the first na / nb (+1) entries are written and then read.
   std::array<std::int16_t, MonomialBasis::kMaxSize> ia;
   std::array<std::int16_t, MonomialBasis::kMaxSize> ib;
   std::array<double, MonomialBasis::kMaxSize + 1> suffix_b;  // sum of |b| over ib[s..]

@@ -49,7 +49,8 @@ class TaylorModel {
 
   /// Tight enclosure of the range over [-1, 1]^n plus the remainder: the intersection of
   /// bound_fast() with the linear dominated bounder (domain shrinking towards the extremal
-  /// corners of the linear part, Makino & Berz 2005). About 10 times the cost of bound_fast().
+  /// corners of the linear part, Makino & Berz 2005). Costlier than bound_fast() (BENCHMARKS.md,
+  /// "Figures behind code comments"): the integrator uses it for step-end boxes only.
   Interval bound() const;
   /// Enclosure of the range: constant, linear and pure quadratic terms of each variable exactly
   /// (a xi + b xi^2), the other monomials by their interval range, plus the remainder.

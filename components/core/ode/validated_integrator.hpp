@@ -53,7 +53,8 @@ struct IntegratorSettings {
   /// Total degree of the Taylor models in the uncertain initial-state/parameter variables (1..8).
   /// 3 is within 0.01 % of the exact hull on the Dubins benchmarks (BENCHMARKS.md); wide
   /// parameter boxes with a strongly nonlinear dependence (e.g. e^(p t) with p t spread over
-  /// +-1) want 4 or 5, at about 2.5 times the cost per order step with 7 uncertain components.
+  /// +-1) want 4 or 5, at a cost per step that grows with the order and the number of uncertain
+  /// components (BENCHMARKS.md, "Why Taylor models").
   int tm_order = 3;
   /// Adaptive mode: step h chosen so that the interval bound of the order-K Taylor term over the
   /// current box, |x_K| h^K, is about `tolerance` (absolute, state units). > 0.

@@ -20,8 +20,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // To (-pi, pi]. The nearest-neighbour scan calls this for every node: a loop over the few turns
-// a heading accumulates is several times cheaper than std::remainder (a third of the planning
-// time on the reference scenario when it was used).
+// a heading accumulates is several times cheaper than std::remainder (BENCHMARKS.md, "Figures
+// behind code comments").
 double wrap_angle(double a) {
   if (!std::isfinite(a)) return a;
   while (a > kPi) a -= 2.0 * kPi;

@@ -41,7 +41,8 @@ IntegratorSettings ValidatorSettings::default_integrator_settings() {
   s.max_steps = 1000;
   // The plant may redraw (d, e) at any instant inside their bounds, so the check must hold for
   // every bounded time-varying disturbance, not only for constant ones (a differential
-  // inclusion): with constant parameters a switching turn-rate error was seen to escape.
+  // inclusion): a switching turn-rate error escapes constant-parameter enclosures
+  // (tests/unit/core/ode/integrator_inclusion_soundness_test.cpp).
   // The commanded speed and turn rate too: a Segment with interval commands stands for "one of
   // these commands, switching at unknown instants" (Tracker's uncertain prefix); for a point
   // command this is the same as constant.

@@ -38,9 +38,8 @@ struct ReferenceSettings {
   bool speed_from_tube = true;           ///< use the tube's flat derivative magnitude as speed
   /// Cap on the reference speed [m/s] (> 0). Planner tubes may run at the actuator's top speed;
   /// tracking them slower keeps turning authority (max_turn_rate / v) in reserve to correct errors
-  /// within the tube's heading margin. Measured on the reference tube: at the planner's 1 m/s,
-  /// 14 of 20 closed-loop runs got stuck (safely) in a sharp turn; capped at 0.6 m/s, 100 of 100
-  /// arrived.
+  /// within the tube's heading margin (at the planner's 1 m/s the robot can get stuck, safely, in
+  /// a sharp turn of the reference tube; BENCHMARKS.md, "Figures behind code comments").
   double max_reference_speed = 0.6;
   double min_duration_s = 0.2;        ///< > 0: shortest spline
   int check_pieces = 8;               ///< time pieces of the enclosure check (>= 1)

@@ -4,17 +4,12 @@
 /// This registry creates it on first use, checks later users ask for the same configuration,
 /// and deletes it with its last user.
 ///
-/// Memory of a domain (measured for issue 7 with vtt_bench_latency, vtt_tracker on Cyclone): each
-/// Cyclone receive thread (recv, recvUC) stores datagrams in a receive buffer of
-/// Sizing/ReceiveBufferSize, a malloc'ed block whose pages become resident only when first
-/// written. A datagram still referenced when the receive thread is done with it stays in the
-/// buffer and the next one goes after it: here the builtin liveliness messages
-/// (ParticipantMessageData, ~2.3/s with the 500 ms leases of the pose and command topics), which
-/// the dq.builtins thread delivers. So RSS grows ~1 kB/s while the live heap stays flat, until
-/// the buffer is full and Cyclone replaces it; glibc then reuses the freed one. With Cyclone's
-/// 1 MiB that took ~15 min per buffer (RSS fell back to its 1-minute value at the first swap);
-/// config/dds sets 192 KiB: +~170 kB, flat after ~3 min. Bounded, not a leak. The backend's own
-/// per-sample allocations: tests/unit/dds/transport/cyclonedds_heap_test.cpp.
+/// Memory of a domain: each Cyclone receive thread stores datagrams in a buffer of
+/// Sizing/ReceiveBufferSize whose pages become resident only when first written, and retained
+/// builtin liveliness datagrams fill it slowly until Cyclone replaces it. So the RSS grows while
+/// the buffer is paged in, then stays flat: bounded, not a leak (README.md beside this file says
+/// how, BENCHMARKS.md gives the figures). The backend's own per-sample allocations:
+/// tests/unit/dds/transport/cyclonedds_heap_test.cpp.
 #include <dds/dds.h>
 
 #include <string>

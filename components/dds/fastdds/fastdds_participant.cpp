@@ -13,7 +13,8 @@ namespace fdds = eprosima::fastdds::dds;
 namespace {
 
 // Large samples (a long tube, Cyclone -> Fast DDS) are lost with the OS default socket buffer;
-// 1 MB was measured to be enough (dds-facts.md). Applied only where the XML sets nothing.
+// 1 MB is enough (dds-facts.md; BENCHMARKS.md, "Large samples"). Applied only where the XML
+// sets nothing.
 constexpr std::uint32_t kSocketBufferBytes = 1U << 20U;
 
 fdds::DomainParticipantQos participant_qos(const ParticipantOptions& options) {
@@ -28,7 +29,7 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& options) {
       throw std::runtime_error("fastdds: invalid XML profiles in '" + config + "'");
     }
   }
-  // Loading a file does not change the factory's default participant QoS (measured with 2.9.1);
+  // Loading a file does not change the factory's default participant QoS (Fast DDS 2.9.1);
   // load_profiles() resets it from the default profile (and reads FASTRTPS_DEFAULT_PROFILES_FILE
   // the first time).
   factory->load_profiles();

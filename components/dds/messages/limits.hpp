@@ -8,9 +8,9 @@
 namespace vtt::msg {
 
 /// Most boxes a Tube may carry: twice the largest tube the system must carry (issue 7: 10^5
-/// boxes to a tracker on the other vendor). 10^6 was allowed before, and a rogue tube of 10^6
-/// copies of a real box passed every check and replaced the real plan in the tracker and the
-/// plant (tests/integration/rogue).
+/// boxes to a tracker on the other vendor). A tube of 10^6 copies of a real box passes every
+/// other check and would replace the real plan in the tracker and the plant; this limit refuses
+/// it (tests/integration/rogue sends one).
 inline constexpr std::size_t kMaxTubeBoxes = 200'000;
 /// Most obstacles a Tube may carry.
 inline constexpr std::size_t kMaxTubeObstacles = 100'000;
