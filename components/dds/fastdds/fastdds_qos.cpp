@@ -58,7 +58,8 @@ void apply(const QosProfile& profile, fdds::DataWriterQos& qos) {
   apply_common(profile, qos);
   // Fast DDS's default heartbeat period is 3 s: a reliable reader that missed the first
   // heartbeat (e.g. a Cyclone reader still matching) then waits up to 3 s for data that was
-  // already sent (measured). rmw_fastrtps uses 100 ms; so do we.
+  // already sent (BENCHMARKS.md, "Figures behind code comments"). rmw_fastrtps uses 100 ms; so
+  // do we.
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
 }
 
