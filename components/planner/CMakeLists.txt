@@ -6,6 +6,6 @@ vtt_add_library(planner_node
     plan_messages.cpp
     planner_node.cpp
     planner_settings.cpp
-  PUBLIC_LIBS vtt::planning vtt::scenario vtt::dds vtt::ros2_graph vtt::config)
+  PUBLIC_LIBS vtt::node_runtime vtt::planning vtt::scenario vtt::dds vtt::ros2_graph vtt::config)
 
 vtt_add_executable(vtt_planner SOURCES main.cpp LIBS vtt::planner_node)

@@ -1,6 +1,6 @@
 #include "planner/dds_plan_publisher.hpp"
 
-#include "planner/planner_topics.hpp"
+#include "node/planner_interface.hpp"
 
 namespace vtt::planner_node {
 

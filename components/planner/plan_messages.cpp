@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "planner/planner_topics.hpp"
+#include "node/planner_interface.hpp"
 
 namespace vtt::planner_node {
 

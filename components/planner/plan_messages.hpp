@@ -26,7 +26,7 @@ msg::MarkerArray scene_markers(const Scenario& scenario, const Tube& tube, msg::
                                const std::string& frame_id);
 
 /// One DiagnosticStatus named `node_name` (e.g. "/planner"): OK when solved, WARN while planning,
-/// ERROR otherwise, with the planner_topics.hpp keys.
+/// ERROR otherwise, with the node/planner_interface.hpp keys.
 msg::DiagnosticArray status_message(const std::string& node_name, const std::string& state,
                                     const planning::PlannerProgress& progress, std::size_t boxes,
                                     std::uint64_t plan_id, double plan_ms,

@@ -8,9 +8,8 @@ vtt_add_library(plant_node
     plant_node.cpp
     plant_settings.cpp
     plant_status.cpp
-    ros_time.cpp
     tube_check.cpp
-  PUBLIC_LIBS vtt::plant vtt::tracking vtt::planning vtt::dds vtt::ros2_graph vtt::config vtt::scenario)
+  PUBLIC_LIBS vtt::node_runtime vtt::plant vtt::tracking vtt::planning vtt::dds vtt::ros2_graph vtt::config vtt::scenario)
 
 vtt_add_executable(vtt_plant_exe SOURCES main.cpp LIBS vtt::plant_node)
 set_target_properties(vtt_plant_exe PROPERTIES OUTPUT_NAME vtt_plant)

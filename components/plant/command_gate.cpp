@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
@@ -22,23 +22,6 @@ std::string seconds(std::int64_t ns) {
 Verdict refuse(Refusal r, const std::string& detail) { return {r, detail}; }
 
 }  // namespace
-
-std::string_view to_string(Refusal r) {
-  static constexpr std::array<std::string_view, kRefusalKinds> kNames = {"non_finite",
-                                                                         "out_of_bounds",
-                                                                         "bad_horizon",
-                                                                         "old_sequence",
-                                                                         "expired",
-                                                                         "late",
-                                                                         "too_early",
-                                                                         "cancelled",
-                                                                         "no_tube",
-                                                                         "claim_outside_tube",
-                                                                         "revalidation_failed",
-                                                                         "malformed",
-                                                                         "finished"};
-  return kNames.at(static_cast<std::size_t>(r));
-}
 
 CommandGate::CommandGate(GateLimits limits) : limits_(std::move(limits)), tube_(limits_.tube) {
   const ControlBounds& b = limits_.controls;
@@ -88,18 +71,18 @@ Verdict CommandGate::judge_timing_and_bounds(const msg::Command& c, std::int64_t
        << b.v_max << "], u in [" << b.u_min << ", " << b.u_max << "]";
     return refuse(Refusal::kOutOfBounds, os.str());
   }
-  const std::int64_t horizon = to_ns(c.horizon);
+  const std::int64_t horizon = node::to_ns(c.horizon);
   if (horizon <= 0 || horizon > limits_.max_horizon_ns) {
     return refuse(Refusal::kBadHorizon, "horizon " + seconds(horizon) + " not in (0, " +
                                             seconds(limits_.max_horizon_ns) + "]");
   }
-  const std::int64_t stamp = to_ns(c.header.stamp);
+  const std::int64_t stamp = node::to_ns(c.header.stamp);
   if (have_last_ && c.seq <= last_seq_ && stamp <= last_stamp_ns_) {
     os << "seq " << c.seq << " stamped " << seconds(stamp) << " is not newer than the last accepted"
        << " seq " << last_seq_ << " stamped " << seconds(last_stamp_ns_);
     return refuse(Refusal::kOldSequence, os.str());
   }
-  const std::int64_t start = to_ns(c.start);
+  const std::int64_t start = node::to_ns(c.start);
   if (start + horizon <= now_ns) {
     return refuse(Refusal::kExpired, "window ended " + seconds(now_ns - start - horizon) + " ago");
   }
@@ -120,7 +103,7 @@ Verdict CommandGate::judge_timing_and_bounds(const msg::Command& c, std::int64_t
 void CommandGate::accept(const msg::Command& c) {
   have_last_ = true;
   last_seq_ = c.seq;
-  last_stamp_ns_ = to_ns(c.header.stamp);
+  last_stamp_ns_ = node::to_ns(c.header.stamp);
 }
 
 void CommandGate::cancel_until(std::int64_t until_ns) {

@@ -34,29 +34,10 @@
 
 #include "core/scenario/scenario.hpp"
 #include "dds/messages/vtt_msgs.hpp"
+#include "node/plant_interface.hpp"
 #include "plant/tube_check.hpp"
 
 namespace vtt::plant_node {
-
-enum class Refusal : int {
-  kNonFinite = 0,
-  kOutOfBounds,
-  kBadHorizon,
-  kOldSequence,
-  kExpired,
-  kLate,
-  kTooEarly,
-  kCancelled,
-  kNoTube,
-  kClaimOutsideTube,
-  kNotRevalidated,
-  kMalformed,  ///< dropped by the transport's edge validation (not produced by judge())
-  kFinished,   ///< arrived after the goal was reached (PlantController)
-};
-inline constexpr int kRefusalKinds = 13;
-
-/// Stable snake_case name ("late", "out_of_bounds", ...), used in status keys and logs.
-std::string_view to_string(Refusal r);
 
 struct GateLimits {
   ControlBounds controls;  ///< commanded bounds [m/s], [rad/s]

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "core/interval/box.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
@@ -181,8 +181,8 @@ Verdict PlantController::on_command(const msg::Command& c, std::int64_t now_ns) 
 
 Verdict PlantController::apply(const msg::Command& c, Verdict verdict) {
   if (verdict.accepted()) {
-    const std::int64_t start = to_ns(c.start);
-    const std::int64_t horizon = to_ns(c.horizon);
+    const std::int64_t start = node::to_ns(c.start);
+    const std::int64_t horizon = node::to_ns(c.horizon);
     if (!plant_.submit({c.v, c.u, rel(start), static_cast<double>(horizon) * 1e-9})) {
       verdict = {Refusal::kLate, "the simulation refused it (start before its time)"};
     } else {
@@ -205,7 +205,7 @@ void PlantController::refuse(const msg::Command& c, const Verdict& verdict) {
 }
 
 void PlantController::drop_stale_awaiting() {
-  if (awaiting_tube_ && to_ns(awaiting_tube_->start) < time_ns_) {
+  if (awaiting_tube_ && node::to_ns(awaiting_tube_->start) < time_ns_) {
     refuse(*awaiting_tube_, {Refusal::kNoTube, "no tube received before its start"});
     awaiting_tube_.reset();
   }

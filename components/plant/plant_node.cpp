@@ -11,8 +11,8 @@
 #include "core/interval/box.hpp"
 #include "dds/transport/qos_profiles.hpp"
 #include "dds/transport/vendor_status.hpp"
-#include "plant/plant_topics.hpp"
-#include "plant/ros_time.hpp"
+#include "node/plant_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
@@ -21,7 +21,7 @@ namespace {
 using dds::TopicNaming;
 
 dds::QosProfile with_deadline(dds::QosProfile qos, double period_s) {
-  qos.deadline = std::chrono::nanoseconds(seconds_to_ns(period_s));
+  qos.deadline = std::chrono::nanoseconds(node::seconds_to_ns(period_s));
   return qos;
 }
 
@@ -33,7 +33,7 @@ const dds::QosProfile& truth_qos(const dds::QosProfiles& qos) {
 msg::StateEnclosure enclosure_message(const StateBox& box, std::int64_t stamp_ns,
                                       const std::string& frame, std::uint64_t seq) {
   msg::StateEnclosure m;
-  m.header = {time_from_ns(stamp_ns), frame};
+  m.header = {node::time_from_ns(stamp_ns), frame};
   m.seq = seq;
   m.box.x = {box(0).lower(), box(0).upper()};
   m.box.y = {box(1).lower(), box(1).upper()};
@@ -64,7 +64,7 @@ PlantNode::PlantNode(const dds::ParticipantOptions& participant,
                      const Scenario& scenario)
     : settings_(settings),
       node_name_(identity.fully_qualified_name()),
-      epoch_ns_(wall_clock_ns()),
+      epoch_ns_(node::wall_clock_ns()),
       controller_(controller_settings(scenario, settings), epoch_ns_),
       qos_(dds::load_qos_profiles(settings.qos_file)),
       participant_(participant),
@@ -127,10 +127,10 @@ void PlantNode::subscribe_tube(const config::NodeIdentity& identity) {
         // Outside the lock: only the controller's settings are read (a tube may be large).
         PreparedTube prepared = controller_.prepare_tube(t);
         const std::lock_guard lock(mutex_);
-        const std::int64_t now = wall_clock_ns();
+        const std::int64_t now = node::wall_clock_ns();
         if (!t.boxes.empty() && std::isfinite(t.boxes.back().time.upper)) {
           const double twice_s = 2.0 * std::max(0.0, t.boxes.back().time.upper);
-          tube_run_limit_ns_ = std::max(tube_run_limit_ns_, now + seconds_to_ns(twice_s));
+          tube_run_limit_ns_ = std::max(tube_run_limit_ns_, now + node::seconds_to_ns(twice_s));
         }
         controller_.on_tube(std::move(prepared), now);
       },
@@ -145,12 +145,12 @@ std::int64_t PlantNode::tube_run_limit() {
 
 void PlantNode::on_command(const msg::Command& command) {
   const std::lock_guard lock(mutex_);
-  controller_.on_command(command, wall_clock_ns());
+  controller_.on_command(command, node::wall_clock_ns());
 }
 
 void PlantNode::on_silence(Silence cause) {
   const std::lock_guard lock(mutex_);
-  controller_.on_silence(cause, wall_clock_ns());
+  controller_.on_silence(cause, node::wall_clock_ns());
 }
 
 void PlantNode::print_events(std::ostream& out, std::ostream& err) {
@@ -176,9 +176,9 @@ void PlantNode::publish_status(std::int64_t now_ns) {
 
 template <class T>
 void PlantNode::timed_write(dds::Writer<T>& writer, const T& sample) {
-  const std::int64_t begin = wall_clock_ns();
+  const std::int64_t begin = node::wall_clock_ns();
   writer.write(sample);
-  const std::int64_t took = wall_clock_ns() - begin;
+  const std::int64_t took = node::wall_clock_ns() - begin;
   const std::lock_guard lock(mutex_);
   if (took > counts_.max_write_ns) {
     counts_.max_write_ns = took;
@@ -197,7 +197,7 @@ bool PlantNode::tick(std::int64_t now, Schedule& due) {
     const std::int64_t t = controller_.time_ns();
     if (now >= due.truth) {
       const Eigen::Vector3d& x = controller_.true_state();
-      truth = msg::StateStamped{{time_from_ns(t), settings_.frame_id}, x[0], x[1], x[2]};
+      truth = msg::StateStamped{{node::time_from_ns(t), settings_.frame_id}, x[0], x[1], x[2]};
       ++counts_.ground_truth;
       due.truth = next_tick(due.truth, now, due.truth_period);
     }
@@ -244,14 +244,14 @@ std::string PlantNode::timing_text() {
 
 int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
   // From now, not from the epoch: creating the endpoints took time that is no pose delay.
-  const std::int64_t first = wall_clock_ns();
+  const std::int64_t first = node::wall_clock_ns();
   Schedule due{first,
                first,
                first,
-               seconds_to_ns(settings_.ground_truth_period_s),
-               seconds_to_ns(settings_.pose_period_s),
-               seconds_to_ns(settings_.status_period_s)};
-  const std::int64_t give_up = first + seconds_to_ns(settings_.max_run_time_s);
+               node::seconds_to_ns(settings_.ground_truth_period_s),
+               node::seconds_to_ns(settings_.pose_period_s),
+               node::seconds_to_ns(settings_.status_period_s)};
+  const std::int64_t give_up = first + node::seconds_to_ns(settings_.max_run_time_s);
   std::int64_t linger_until = -1;
   {
     const std::lock_guard lock(mutex_);
@@ -261,11 +261,11 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
         << " s, true start (" << x.transpose() << ") [debug]" << std::endl;
   }
   while (!stop.load()) {
-    const std::int64_t now = wall_clock_ns();
+    const std::int64_t now = node::wall_clock_ns();
     const bool goal = tick(now, due);
     print_events(out, err);
     if (goal && linger_until < 0) {
-      linger_until = now + seconds_to_ns(settings_.linger_s);
+      linger_until = now + node::seconds_to_ns(settings_.linger_s);
       publish_status(now);
     }
     if (goal && now >= linger_until) {
@@ -281,10 +281,10 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
       return kExitGoalNotReached;
     }
     const std::int64_t wake = std::min({due.truth, due.pose, due.status});
-    const std::int64_t nap = std::clamp<std::int64_t>(wake - wall_clock_ns(), 0, 10'000'000);
+    const std::int64_t nap = std::clamp<std::int64_t>(wake - node::wall_clock_ns(), 0, 10'000'000);
     std::this_thread::sleep_for(std::chrono::nanoseconds(nap));
   }
-  publish_status(wall_clock_ns());
+  publish_status(node::wall_clock_ns());
   out << "shutdown requested: exiting with status 0 (" << timing_text() << ")" << std::endl;
   return 0;
 }

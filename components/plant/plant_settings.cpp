@@ -10,7 +10,7 @@
 
 #include "config/path_parameter.hpp"
 #include "core/interval/box.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
@@ -144,8 +144,8 @@ PlantSettings plant_settings_from(const config::ParameterSet& p) {
 ControllerSettings controller_settings(const Scenario& scenario, const PlantSettings& settings) {
   ControllerSettings c;
   c.gate.controls = scenario.controls;
-  c.gate.max_horizon_ns = seconds_to_ns(settings.max_command_horizon_s);
-  c.gate.max_lead_ns = seconds_to_ns(settings.max_command_lead_s);
+  c.gate.max_horizon_ns = node::seconds_to_ns(settings.max_command_horizon_s);
+  c.gate.max_lead_ns = node::seconds_to_ns(settings.max_command_lead_s);
   c.disturbance = {scenario.disturbance.dv, scenario.disturbance.du};
   c.applied_disturbance_scale = settings.applied_disturbance_scale;
   // The plant's own check of every command uses the DECLARED bounds (what the tracker's proof

@@ -2,8 +2,8 @@
 
 #include <sstream>
 
-#include "plant/plant_topics.hpp"
-#include "plant/ros_time.hpp"
+#include "node/plant_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
@@ -84,7 +84,7 @@ msg::DiagnosticArray make_plant_status(const PlantController& controller,
   add(s, k::kAppliedDisturbanceScale, scale.str());
   add(s, k::kSensorMode, std::string(plant::to_string(settings.sensor_mode)));
   msg::DiagnosticArray a;
-  a.header.stamp = time_from_ns(stamp_ns);
+  a.header.stamp = node::time_from_ns(stamp_ns);
   a.status.push_back(std::move(s));
   return a;
 }

@@ -8,7 +8,7 @@
 #include "core/interval/box.hpp"
 #include "core/interval/duration.hpp"
 #include "core/tracking/tube_cover.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
@@ -209,7 +209,7 @@ bool TubeCheck::piece(StateBox& box, const tracking::Segment& s, const char* wha
 }
 
 TubeProblem TubeCheck::simulate(const msg::Command& c, const OwnMotion& own) {
-  const std::int64_t start = to_ns(c.start);
+  const std::int64_t start = node::to_ns(c.start);
   StateBox box = *own.pose;
   std::string problem;
   auto braked = [](std::int64_t ns) { return tracking::Segment::brake(seconds_of_ns(ns)); };
@@ -234,8 +234,8 @@ TubeProblem TubeCheck::simulate(const msg::Command& c, const OwnMotion& own) {
   if (t < start && !piece(box, braked(start - t), "braked until the start", problem)) {
     return problem;
   }
-  const auto command =
-      tracking::Segment::command(Interval(c.v), Interval(c.u), seconds_of_ns(to_ns(c.horizon)));
+  const auto command = tracking::Segment::command(Interval(c.v), Interval(c.u),
+                                                  seconds_of_ns(node::to_ns(c.horizon)));
   if (!piece(box, command, "the command", problem)) return problem;
   return std::nullopt;
 }

@@ -7,6 +7,6 @@ vtt_add_library(tracker_node
     tracker_messages.cpp
     tracker_node.cpp
     tube_intake.cpp
-  PUBLIC_LIBS vtt::tracking vtt::plant_node vtt::dds vtt::ros2_graph vtt::config vtt::scenario)
+  PUBLIC_LIBS vtt::tracking vtt::node_runtime vtt::dds vtt::ros2_graph vtt::config vtt::scenario)
 
 vtt_add_executable(vtt_tracker SOURCES main.cpp LIBS vtt::tracker_node)

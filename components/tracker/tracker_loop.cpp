@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/tracking/scenario_settings.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 #include "tracker/tracker_messages.hpp"
 #include "tracker/tracker_topics.hpp"
 
@@ -112,16 +112,16 @@ void TrackerLoop::locate_first_pose(const StateBox& pose, TickOutput& out) {
 
 bool TrackerLoop::pose_in_time(std::int64_t now_ns) const {
   if (!pose_) return false;
-  const std::int64_t period = plant_node::seconds_to_ns(settings_.tracker.control_period_s);
-  const std::int64_t lead = plant_node::seconds_to_ns(settings_.min_lead_s);
-  return now_ns + lead <= plant_node::to_ns(pose_->header.stamp) + period;
+  const std::int64_t period = node::seconds_to_ns(settings_.tracker.control_period_s);
+  const std::int64_t lead = node::seconds_to_ns(settings_.min_lead_s);
+  return now_ns + lead <= node::to_ns(pose_->header.stamp) + period;
 }
 
 TickOutput TrackerLoop::tick(std::int64_t now_ns) {
   TickOutput out;
   if (!tracker_ || !pose_) return out;
   warn_deadline_missed(out);
-  if (now_ns - pose_received_ns_ > plant_node::seconds_to_ns(settings_.pose_timeout_s)) {
+  if (now_ns - pose_received_ns_ > node::seconds_to_ns(settings_.pose_timeout_s)) {
     if (!timed_out_) {
       timed_out_ = true;
       ++counters_.pose_timeouts;
@@ -141,9 +141,9 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
   timed_out_ = false;
   processed_any_ = true;
   processed_seq_ = pose_->seq;
-  const std::int64_t t_p = plant_node::to_ns(pose_->header.stamp);
-  const std::int64_t period = plant_node::seconds_to_ns(settings_.tracker.control_period_s);
-  const std::int64_t lead = plant_node::seconds_to_ns(settings_.min_lead_s);
+  const std::int64_t t_p = node::to_ns(pose_->header.stamp);
+  const std::int64_t period = node::seconds_to_ns(settings_.tracker.control_period_s);
+  const std::int64_t lead = node::seconds_to_ns(settings_.min_lead_s);
   const std::int64_t t_s = std::max({t_p + period, now_ns + lead, last_start_ns_ + 1});
   StateBox pose;
   try {
@@ -221,7 +221,7 @@ msg::DiagnosticArray TrackerLoop::status(const std::string& node_name,
             : troubled                     ? msg::DiagnosticStatus::kWarn
                                            : msg::DiagnosticStatus::kOk;
   msg::DiagnosticArray a;
-  a.header.stamp = plant_node::time_from_ns(stamp_ns);
+  a.header.stamp = node::time_from_ns(stamp_ns);
   a.status.push_back(std::move(s));
   return a;
 }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::tracker_node {
 
@@ -24,7 +24,7 @@ msg::Interval wire(const Interval& i) { return {i.lower(), i.upper()}; }
 msg::Marker marker(const std::string& ns, std::int32_t type, std::int64_t stamp_ns,
                    const std::string& frame_id) {
   msg::Marker m;
-  m.header = {plant_node::time_from_ns(stamp_ns), frame_id};
+  m.header = {node::time_from_ns(stamp_ns), frame_id};
   m.ns = ns;
   m.type = type;
   m.action = msg::Marker::kAdd;
@@ -72,13 +72,13 @@ msg::Command command_message(const tracking::TrackerCommand& c, std::int64_t sta
                              std::int64_t stamp_ns, std::uint64_t plan_id,
                              const std::string& frame_id) {
   msg::Command m;
-  m.header = {plant_node::time_from_ns(stamp_ns), frame_id};
+  m.header = {node::time_from_ns(stamp_ns), frame_id};
   m.seq = c.seq;
   m.plan_id = plan_id;
   m.v = c.v;
   m.u = c.u;
-  m.start = plant_node::time_from_ns(start_ns);
-  m.horizon = plant_node::duration_from_ns(c.horizon_ns);  // validated up to at least this
+  m.start = node::time_from_ns(start_ns);
+  m.horizon = node::duration_from_ns(c.horizon_ns);  // validated up to at least this
   m.target_box = static_cast<std::uint32_t>(c.target_box);
   m.enclosure.reserve(c.enclosure.size());
   for (const tracking::TimedStateBox& s : c.enclosure) {

@@ -1,7 +1,7 @@
 #pragma once
 /// Conversions between the wire messages (dds/messages/vtt_msgs.hpp) and the core's types, and
 /// the tracker's rviz markers and status. Times on the wire are ns since the epoch
-/// (plant/ros_time.hpp); the core tracker works in seconds since the node's epoch.
+/// (node/wire_time.hpp); the core tracker works in seconds since the node's epoch.
 #include <cstdint>
 #include <string>
 

@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "dds/transport/vendor_status.hpp"
-#include "plant/ros_time.hpp"
-#include "tracker/tracker_topics.hpp"
+#include "node/tracker_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::tracker_node {
 
@@ -16,7 +16,7 @@ namespace {
 using dds::TopicNaming;
 
 dds::QosProfile with_deadline(dds::QosProfile qos, double period_s) {
-  qos.deadline = std::chrono::nanoseconds(plant_node::seconds_to_ns(period_s));
+  qos.deadline = std::chrono::nanoseconds(node::seconds_to_ns(period_s));
   return qos;
 }
 
@@ -94,7 +94,7 @@ void TrackerNode::on_pose(const msg::StateEnclosure& pose) {
     // tracker's validated check passed, exactly as when run() made it. A late pose (one of a
     // burst after a stall of the machine or the plant) is left to run(), which acts on the newest
     // only: a cycle per stale pose here would delay the newest pose's command.
-    const std::int64_t now = plant_node::wall_clock_ns();
+    const std::int64_t now = node::wall_clock_ns();
     loop_.on_pose(pose, now);
     if (!loop_.pose_in_time(now)) return;
     TickOutput tick = loop_.tick(now);
@@ -123,17 +123,16 @@ void TrackerNode::keep_log(TickOutput& tick) {
 }
 
 int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
-  const std::int64_t start = plant_node::wall_clock_ns();
-  const std::int64_t status_period = plant_node::seconds_to_ns(settings_.status_period_s);
-  const std::int64_t give_up = settings_.max_run_time_s > 0.0
-                                   ? start + plant_node::seconds_to_ns(settings_.max_run_time_s)
-                                   : -1;
+  const std::int64_t start = node::wall_clock_ns();
+  const std::int64_t status_period = node::seconds_to_ns(settings_.status_period_s);
+  const std::int64_t give_up =
+      settings_.max_run_time_s > 0.0 ? start + node::seconds_to_ns(settings_.max_run_time_s) : -1;
   std::int64_t next_status = start;
   out << "tracker ready: " << dds::to_string(participant_.vendor()) << " domain "
       << participant_.domain_id() << ", control period " << settings_.tracker.control_period_s
       << " s, horizon " << settings_.tracker.horizon_s << " s" << std::endl;
   while (!stop.load()) {
-    const std::int64_t now = plant_node::wall_clock_ns();
+    const std::int64_t now = node::wall_clock_ns();
     std::vector<std::string> log;
     std::vector<std::string> warnings;
     std::optional<msg::MarkerArray> markers;
@@ -175,7 +174,7 @@ int TrackerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostr
   }
   {
     const std::lock_guard lock(mutex_);
-    status_.write(this->status(plant_node::wall_clock_ns()));
+    status_.write(this->status(node::wall_clock_ns()));
   }
   out << "shutdown requested: exiting with status 0" << std::endl;
   return 0;

@@ -29,7 +29,7 @@ vtt_add_fuzzer(vtt_fuzz_config
     ${PROJECT_SOURCE_DIR}/components/planner/planner_settings.cpp
     ${PROJECT_SOURCE_DIR}/components/tracker/node_settings.cpp
     ${PROJECT_SOURCE_DIR}/components/plant/plant_settings.cpp
-    ${PROJECT_SOURCE_DIR}/components/plant/ros_time.cpp
+    ${PROJECT_SOURCE_DIR}/components/node/wire_time.cpp
   LIBS vtt::scenario vtt::tracking vtt::plant vtt::dds_transport vtt::launcher)
 
 # Seeds for vtt_fuzz_messages (tests/fuzz/corpus/messages is their checked-in output):

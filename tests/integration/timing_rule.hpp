@@ -25,7 +25,7 @@
 #include <utility>
 #include <vector>
 
-#include "plant/plant_topics.hpp"
+#include "node/plant_interface.hpp"
 
 namespace vtt::testing {
 

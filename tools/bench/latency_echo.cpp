@@ -8,7 +8,7 @@
 
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::bench {
 
@@ -16,7 +16,7 @@ int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_
              double period_s, std::size_t steps, int poll_ms, const std::string& topic_prefix,
              const std::atomic<bool>& stop) {
   const dds::QosProfiles qos = dds::load_qos_profiles(qos_file);
-  const std::int64_t period_ns = plant_node::seconds_to_ns(period_s);
+  const std::int64_t period_ns = node::seconds_to_ns(period_s);
   dds::QosProfile command_qos = qos.at("command");
   command_qos.deadline = std::chrono::nanoseconds(period_ns);
   dds::Participant p(participant);
@@ -26,7 +26,7 @@ int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_
   reply.header.frame_id = "map";
   // A command that passes validate(): the enclosure's time chain covers [0, horizon].
   const std::size_t n = steps > 0 ? steps : 1;
-  reply.horizon = plant_node::duration_from_ns(10 * period_ns);
+  reply.horizon = node::duration_from_ns(10 * period_ns);
   const double dt = 10 * period_s / static_cast<double>(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -34,9 +34,9 @@ int run_echo(const dds::ParticipantOptions& participant, const std::string& qos_
     reply.enclosure.push_back({{t, t1}, {{0, 0.1}, {0, 0.1}, {-0.1, 0.1}}});
   }
   auto answer = [&](const msg::StateEnclosure& m) {
-    reply.header.stamp = plant_node::time_from_ns(plant_node::wall_clock_ns());
+    reply.header.stamp = node::time_from_ns(node::wall_clock_ns());
     reply.seq = m.seq;
-    reply.start = plant_node::time_from_ns(plant_node::to_ns(m.header.stamp) + period_ns);
+    reply.start = node::time_from_ns(node::to_ns(m.header.stamp) + period_ns);
     command.write(reply);
   };
   std::mutex mutex;

@@ -7,8 +7,8 @@
 
 #include "core/plant/polyline_tube.hpp"
 #include "latency_clock.hpp"
+#include "node/wire_time.hpp"
 #include "planner/plan_messages.hpp"
-#include "plant/ros_time.hpp"
 
 namespace vtt::bench {
 
@@ -31,8 +31,8 @@ plant::PolylineTubeSpec tube_spec(double length_m) {
 
 PlantPeer::PlantPeer(const PeerSettings& settings)
     : settings_(settings),
-      epoch_ns_(plant_node::wall_clock_ns()),
-      period_ns_(plant_node::seconds_to_ns(settings.period_s)),
+      epoch_ns_(node::wall_clock_ns()),
+      period_ns_(node::seconds_to_ns(settings.period_s)),
       plant_(Eigen::Vector3d::Zero(),
              plant::DisturbanceSource(
                  {settings.scenario.disturbance.dv, settings.scenario.disturbance.du},
@@ -83,18 +83,18 @@ void PlantPeer::publish_tube() {
   s.initial = tube.boxes.front().state;
   s.goal = plant::goal_at_end(spec, 0.25);
   tube_.emplace(participant_.create_writer<msg::Tube>("/vtt/tube", qos_.at("tube")));
-  tube_->write(planner_node::tube_message(s, tube, plant_node::time_from_ns(epoch_ns_), "map"));
+  tube_->write(planner_node::tube_message(s, tube, node::time_from_ns(epoch_ns_), "map"));
 }
 
 void PlantPeer::send_pose(bool counted) {
   msg::StateEnclosure m;
   {
     const std::lock_guard lock(mutex_);
-    const std::int64_t now = plant_node::wall_clock_ns();
+    const std::int64_t now = node::wall_clock_ns();
     const double t = static_cast<double>(now - epoch_ns_) * 1e-9;
     if (settings_.simulate && t > plant_.time()) plant_.advance_to(t);
     const StateBox b = sensor_.measure(plant_.state());
-    m.header = {plant_node::time_from_ns(now), "map"};
+    m.header = {node::time_from_ns(now), "map"};
     m.seq = ++seq_;
     m.box = {wire(b(0)), wire(b(1)), wire(b(2))};
     // Poses older than a second will not be answered any more: a miss if counted.
@@ -116,8 +116,8 @@ void PlantPeer::send_paired_pose(bool counted) {
   msg::StateEnclosure m;
   {
     const std::lock_guard lock(mutex_);
-    const std::int64_t now = plant_node::wall_clock_ns();
-    m.header = {plant_node::time_from_ns(now), "map"};
+    const std::int64_t now = node::wall_clock_ns();
+    m.header = {node::time_from_ns(now), "map"};
     m.seq = ++seq_;
     m.box = {{-0.01, 0.01}, {-0.01, 0.01}, {-0.01, 0.01}};  // the echo does not read it
     for (auto it = paired_pending_.begin();
@@ -133,8 +133,8 @@ void PlantPeer::send_paired_pose(bool counted) {
 
 void PlantPeer::on_paired_command(const msg::Command& c) {
   const std::int64_t received = steady_ns();
-  const std::int64_t received_wall = plant_node::wall_clock_ns();
-  const std::int64_t start = plant_node::to_ns(c.start);
+  const std::int64_t received_wall = node::wall_clock_ns();
+  const std::int64_t start = node::to_ns(c.start);
   const std::lock_guard lock(mutex_);
   const auto it = paired_pending_.find(start - period_ns_);
   if (it == paired_pending_.end()) return;
@@ -149,13 +149,13 @@ void PlantPeer::on_paired_command(const msg::Command& c) {
 
 void PlantPeer::on_command(const msg::Command& c) {
   const std::int64_t received = steady_ns();
-  const std::int64_t received_wall = plant_node::wall_clock_ns();
-  const std::int64_t start = plant_node::to_ns(c.start);
+  const std::int64_t received_wall = node::wall_clock_ns();
+  const std::int64_t start = node::to_ns(c.start);
   const std::lock_guard lock(mutex_);
   result_.enclosure_steps = c.enclosure.size();
   if (settings_.simulate) {
     const plant::PlantCommand pc{c.v, c.u, static_cast<double>(start - epoch_ns_) * 1e-9,
-                                 static_cast<double>(plant_node::to_ns(c.horizon)) * 1e-9};
+                                 static_cast<double>(node::to_ns(c.horizon)) * 1e-9};
     if (!plant_.submit(pc) && counting_) ++result_.refused_by_plant;
   }
   const auto it = pending_.find(start - period_ns_);

@@ -10,7 +10,7 @@ vtt_add_library(demo_monitor
     run_record.cpp
     run_summary.cpp
     tube_containment.cpp
-  PUBLIC_LIBS vtt::plant_node vtt::dds vtt::launcher
+  PUBLIC_LIBS vtt::node_runtime vtt::dds vtt::launcher
   PRIVATE_LIBS vtt::figure)
 # Headers are included as "demo_monitor/..." from tools/ (as the figure library's are).
 target_include_directories(vtt_demo_monitor PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/tools>)

@@ -6,14 +6,14 @@
 #include <sstream>
 
 #include "demo_monitor/node_status.hpp"
-#include "plant/plant_topics.hpp"
-#include "plant/ros_time.hpp"
+#include "node/plant_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::demo {
 
 namespace {
 
-using plant_node::to_ns;
+using node::to_ns;
 
 const dds::QosProfile& truth_qos(const dds::QosProfiles& qos) {
   return qos.contains("ground_truth") ? qos.at("ground_truth") : qos.at("default");

@@ -3,21 +3,16 @@
 #include <cstdlib>
 
 #include "dds/transport/vendor_status.hpp"
-#include "plant/command_gate.hpp"
-#include "plant/plant_topics.hpp"
+#include "node/planner_interface.hpp"
+#include "node/plant_interface.hpp"
+#include "node/tracker_interface.hpp"
 
 namespace vtt::demo {
 
 namespace {
 
-// The tracker's status keys (components/tracker/tracker_topics.hpp), repeated here so the
-// monitor does not link the tracker; missing keys read as 0.
-constexpr std::string_view kTrackerCommandsSent = "commands_sent";
-constexpr std::string_view kTrackerPoseDeadlineMisses = "pose_deadline_misses";
-constexpr std::string_view kTrackerModelViolations = "model_violations";
-constexpr std::string_view kTrackerLevelPrefix = "cycles_ending_at.";        // + level_0..4
-constexpr std::string_view kTrackerFailuresPrefix = "validation_failures.";  // + level_0..3
-constexpr std::string_view kPlannerPlanId = "plan_id";
+// "level_2" of "cycles_ending_at.level_2": the level the key counts.
+std::string level_of(const std::string& key) { return key.substr(key.find('.') + 1); }
 
 /// "/plant", "/ns/plant": the status name is the node's fully qualified name.
 bool names_node(const std::string& status_name, std::string_view node) {
@@ -64,22 +59,21 @@ NodeCounters node_counters(const RunRecord& record) {
   }
   if (const msg::DiagnosticStatus* t = find_status(record, NodeRole::kTracker)) {
     c.tracker_seen = true;
-    c.commands_sent = status_count(*t, kTrackerCommandsSent);
-    c.pose_deadline_misses = status_count(*t, kTrackerPoseDeadlineMisses);
-    c.model_violations = status_count(*t, kTrackerModelViolations);
+    namespace tk = tracker_node::status_key;
+    c.commands_sent = status_count(*t, tk::kCommands);
+    c.pose_deadline_misses = status_count(*t, tk::kPoseDeadlineMisses);
+    c.model_violations = status_count(*t, tk::kModelViolations);
     for (const msg::KeyValue& kv : t->values) {
-      if (kv.key.starts_with(kTrackerLevelPrefix)) {
-        c.fallbacks.emplace_back(kv.key.substr(kTrackerLevelPrefix.size()),
-                                 status_count(*t, kv.key));
-      } else if (kv.key.starts_with(kTrackerFailuresPrefix)) {
-        c.validation_failures.emplace_back(kv.key.substr(kTrackerFailuresPrefix.size()),
-                                           status_count(*t, kv.key));
+      if (kv.key.starts_with(tk::kByLevelPrefix)) {
+        c.fallbacks.emplace_back(level_of(kv.key), status_count(*t, kv.key));
+      } else if (kv.key.starts_with(tk::kFailuresPrefix)) {
+        c.validation_failures.emplace_back(level_of(kv.key), status_count(*t, kv.key));
       }
     }
   }
   if (const msg::DiagnosticStatus* pl = find_status(record, NodeRole::kPlanner)) {
     c.planner_seen = true;
-    c.plan_id = status_count(*pl, kPlannerPlanId);
+    c.plan_id = status_count(*pl, planner_node::status_key::kPlanId);
   }
   for (const NodeRole role : {NodeRole::kPlanner, NodeRole::kTracker, NodeRole::kPlant}) {
     const msg::DiagnosticStatus* st = find_status(record, role);

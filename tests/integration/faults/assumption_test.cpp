@@ -12,7 +12,7 @@
 
 #include "demo_monitor/run_summary.hpp"
 #include "fault_run.hpp"
-#include "tracker/tracker_topics.hpp"
+#include "node/tracker_interface.hpp"
 #include "truth_motion.hpp"
 
 namespace vtt::faults {

@@ -3,8 +3,8 @@
 #include <chrono>
 
 #include "demo_monitor/run_record.hpp"
-#include "plant/plant_topics.hpp"
-#include "plant/ros_time.hpp"
+#include "node/plant_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::faults {
 
@@ -32,7 +32,7 @@ FaultProbe::FaultProbe(const dds::ParticipantOptions& participant, const std::st
       plant_node::kCommandTopic, qos_.at("command"),
       [this](const msg::Command& c, const dds::SampleInfo&) {
         const std::lock_guard lock(mutex_);
-        commands_.push_back({plant_node::wall_clock_ns(), c});
+        commands_.push_back({node::wall_clock_ns(), c});
       }));
   readers_->tube.emplace(participant_.create_reader<msg::Tube>(
       "/vtt/tube", qos_.at("tube"), [this](const msg::Tube& t, const dds::SampleInfo&) {
@@ -44,7 +44,7 @@ FaultProbe::FaultProbe(const dds::ParticipantOptions& participant, const std::st
       [this](const msg::DiagnosticArray& a, const dds::SampleInfo&) {
         const std::lock_guard lock(mutex_);
         for (const msg::DiagnosticStatus& s : a.status) {
-          statuses_.push_back({plant_node::wall_clock_ns(), s});
+          statuses_.push_back({node::wall_clock_ns(), s});
         }
       }));
 }

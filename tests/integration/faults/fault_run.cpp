@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "demo_monitor/run_summary.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 #include "truth_motion.hpp"
 
 namespace vtt::faults {
@@ -127,6 +127,6 @@ std::string FaultRun::context() const {
          "\n--- launcher stdout (tail) ---\n" + tail(launch_.out(), 40);
 }
 
-std::int64_t now_ns() { return plant_node::wall_clock_ns(); }
+std::int64_t now_ns() { return node::wall_clock_ns(); }
 
 }  // namespace vtt::faults

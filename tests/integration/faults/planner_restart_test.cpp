@@ -15,8 +15,8 @@
 #include "demo_monitor/run_summary.hpp"
 #include "demo_monitor/tube_containment.hpp"
 #include "fault_run.hpp"
-#include "plant/ros_time.hpp"
-#include "tracker/tracker_topics.hpp"
+#include "node/tracker_interface.hpp"
+#include "node/wire_time.hpp"
 #include "truth_motion.hpp"
 
 namespace vtt::faults {
@@ -33,8 +33,8 @@ PlanWindows plan_windows(const std::vector<SeenCommand>& commands, std::uint64_t
                          std::uint64_t new_plan) {
   PlanWindows w;
   for (const SeenCommand& c : commands) {
-    const std::int64_t start = plant_node::to_ns(c.command.start);
-    const std::int64_t end = start + plant_node::to_ns(c.command.horizon);
+    const std::int64_t start = node::to_ns(c.command.start);
+    const std::int64_t end = start + node::to_ns(c.command.horizon);
     if (c.command.plan_id == old_plan) {
       ++w.old_commands;
       if (w.first_new_start_ns) ++w.old_after_new;

@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "fault_run.hpp"
-#include "tracker/tracker_topics.hpp"
+#include "node/tracker_interface.hpp"
 
 namespace vtt::faults {
 namespace {

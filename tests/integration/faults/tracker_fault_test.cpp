@@ -12,8 +12,8 @@
 #include "../timing_rule.hpp"
 #include "demo_monitor/run_summary.hpp"
 #include "fault_run.hpp"
-#include "plant/plant_topics.hpp"
-#include "tracker/tracker_topics.hpp"
+#include "node/plant_interface.hpp"
+#include "node/tracker_interface.hpp"
 #include "truth_motion.hpp"
 
 namespace vtt::faults {

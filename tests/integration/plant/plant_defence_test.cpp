@@ -79,7 +79,7 @@ TEST_P(PlantDefence, RefusesEveryRogueCommandAndKeepsTheRobotInTheTube) {
 
   // 2. The tube; then honest commands every 50 ms, with rogue ones between them.
   const Tube tube = corridor(3);
-  peer.send_tube(corridor_message(tube, wall_clock_ns()));
+  peer.send_tube(corridor_message(tube, node::wall_clock_ns()));
   ASSERT_TRUE(PlantPeer::wait_until(
       [&] { return peer.count("tube_plan_id") == 3 && !peer.poses().empty(); }, 10))
       << plant->err();

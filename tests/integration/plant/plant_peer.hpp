@@ -13,8 +13,8 @@
 
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
-#include "plant/plant_topics.hpp"
-#include "plant/ros_time.hpp"
+#include "node/plant_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node::testing {
 
@@ -37,7 +37,7 @@ class PlantPeer {
         kGroundTruthTopic, qos_.at("default"),
         [this](const msg::StateStamped& s, const dds::SampleInfo&) {
           const std::lock_guard lock(mutex_);
-          truths_.push_back({to_ns(s.header.stamp), s.x, s.y, s.theta});
+          truths_.push_back({node::to_ns(s.header.stamp), s.x, s.y, s.theta});
         }));
     pose_.emplace(participant_.create_reader<msg::StateEnclosure>(
         kPoseTopic, qos_.at("pose"), [this](const msg::StateEnclosure& e, const dds::SampleInfo&) {
@@ -142,15 +142,15 @@ inline msg::Tube open_tube(std::uint64_t plan_id = 1) {
 /// enclosure covering its window (the edge validation requires one).
 inline msg::Command command(std::uint64_t seq, double v, double u, std::int64_t lead_ms,
                             std::int64_t horizon_ms) {
-  const std::int64_t now = wall_clock_ns();
+  const std::int64_t now = node::wall_clock_ns();
   msg::Command c;
-  c.header = {time_from_ns(now), "map"};
+  c.header = {node::time_from_ns(now), "map"};
   c.seq = seq;
   c.v = v;
   c.u = u;
   const std::int64_t start = now + lead_ms * 1'000'000;
-  c.start = time_from_ns(start < 0 ? 0 : start);
-  c.horizon = duration_from_ns(horizon_ms * 1'000'000);
+  c.start = node::time_from_ns(start < 0 ? 0 : start);
+  c.horizon = node::duration_from_ns(horizon_ms * 1'000'000);
   // A little beyond the horizon: 0.3 (a double below 3/10) would not reach 300 ms exactly.
   c.enclosure.push_back(
       {{0.0, static_cast<double>(horizon_ms) * 1e-3 + 1e-6}, {{0, 2.4}, {0, 10}, {-4, 4}}});

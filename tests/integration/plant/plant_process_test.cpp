@@ -166,7 +166,7 @@ TEST_P(PlantRefusal, RefusesBadCommandsStopsAtOnceWhenCommandsStopAndResumes) {
     if (k == 8) peer.send(command(++seq, 0.5, 0.0, -30, 300));   // late
     if (k == 11) peer.send(command(++seq, nan, nan, 150, 300));  // non-finite
   }
-  const std::int64_t last_sent_ns = wall_clock_ns();
+  const std::int64_t last_sent_ns = node::wall_clock_ns();
   ASSERT_TRUE(PlantPeer::wait_until(
       [&] { return peer.value("state") == "moving" || peer.count("safe_stops") > 0; }, 5));
   EXPECT_GE(peer.count("refused.old_sequence"), 1u);
@@ -267,7 +267,7 @@ TEST_P(PlantTrackerGone, StopsAtOnceWhenTheTrackerGoesAway) {
   std::uint64_t seq = 0;
   ASSERT_TRUE(send_until_accepted(peer, seq, 0.5, 100, 3000)) << peer.value("last_refusal");
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.value("state") == "moving"; }, 10));
-  const std::int64_t dropped_ns = wall_clock_ns();
+  const std::int64_t dropped_ns = node::wall_clock_ns();
   peer.drop_command_writer();
   ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tracker_lost") == 1; }, 10))
       << plant->err() << "\nstate: " << peer.value("state");

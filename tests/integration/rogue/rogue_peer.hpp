@@ -8,7 +8,7 @@
 
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
-#include "plant/plant_topics.hpp"
+#include "node/plant_interface.hpp"
 
 namespace vtt::rogue::testing {
 

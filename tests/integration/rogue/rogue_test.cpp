@@ -21,10 +21,10 @@
 #include "../timing_rule.hpp"
 #include "dds/messages/limits.hpp"
 #include "demo_monitor/tube_containment.hpp"
+#include "node/tracker_interface.hpp"
 #include "rogue_cases.hpp"
 #include "rogue_peer.hpp"
 #include "system_watch.hpp"
-#include "tracker/tracker_topics.hpp"
 #include "tracker/tube_intake.hpp"
 
 namespace vtt::rogue::testing {

@@ -13,8 +13,8 @@
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
 #include "demo_monitor/run_record.hpp"
-#include "plant/plant_topics.hpp"
-#include "plant/ros_time.hpp"
+#include "node/plant_interface.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::rogue::testing {
 
@@ -30,7 +30,7 @@ class SystemWatch {
  public:
   SystemWatch(const dds::ParticipantOptions& options, const std::string& qos_file)
       : qos_(dds::load_qos_profiles(qos_file)), participant_(options) {
-    using plant_node::to_ns;
+    using node::to_ns;
     tube_.emplace(participant_.create_reader<msg::Tube>(
         "/vtt/tube", qos_.at("tube"), [this](const msg::Tube& t, const dds::SampleInfo&) {
           const std::lock_guard lock(mutex_);

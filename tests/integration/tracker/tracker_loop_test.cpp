@@ -10,7 +10,7 @@
 #include "core/plant/dubins_plant.hpp"
 #include "core/plant/polyline_tube.hpp"
 #include "core/plant/pose_sensor.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::tracker_node {
 namespace {
@@ -55,7 +55,7 @@ Scenario scenario() {
 
 msg::StateEnclosure pose_at(double x, double y, double theta, std::uint64_t seq, std::int64_t t) {
   msg::StateEnclosure pose;
-  pose.header.stamp = plant_node::time_from_ns(t);
+  pose.header.stamp = node::time_from_ns(t);
   pose.seq = seq;
   pose.box = {{x - 0.02, x + 0.02}, {y - 0.02, y + 0.02}, {theta - 0.01, theta + 0.01}};
   return pose;
@@ -77,7 +77,7 @@ TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
     p.advance_to(seconds(now));
     const StateBox b = sensor.measure(p.state());
     msg::StateEnclosure pose;
-    pose.header.stamp = plant_node::time_from_ns(now);
+    pose.header.stamp = node::time_from_ns(now);
     pose.seq = ++seq;
     pose.box = {wire(b(0)), wire(b(1)), wire(b(2))};
     loop.on_pose(pose, now + 1'000'000);  // received 1 ms later
@@ -88,11 +88,11 @@ TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
       EXPECT_EQ(c.plan_id, 7U);
       ASSERT_FALSE(c.enclosure.empty());
       EXPECT_EQ(c.enclosure.front().time.lower, 0.0);
-      EXPECT_EQ(plant_node::seconds_to_ns(c.enclosure.back().time.upper),
-                plant_node::to_ns(c.horizon));
-      EXPECT_GT(plant_node::to_ns(c.start), now + 2'000'000);  // it can still arrive in time
-      refused += p.submit({c.v, c.u, seconds(plant_node::to_ns(c.start)),
-                           static_cast<double>(plant_node::to_ns(c.horizon)) * 1e-9})
+      EXPECT_EQ(node::seconds_to_ns(c.enclosure.back().time.upper),
+                node::to_ns(c.horizon));
+      EXPECT_GT(node::to_ns(c.start), now + 2'000'000);  // it can still arrive in time
+      refused += p.submit({c.v, c.u, seconds(node::to_ns(c.start)),
+                           static_cast<double>(node::to_ns(c.horizon)) * 1e-9})
                      ? 0
                      : 1;
     }
@@ -141,7 +141,7 @@ TEST(TrackerLoop, RefusesATubeTheRobotIsNotInAndAMalformedOne) {
   TrackerLoop loop(settings(), scenario());
   loop.on_tube(tube_message(corridor(1.0), 1));
   msg::StateEnclosure pose;
-  pose.header.stamp = plant_node::time_from_ns(kEpoch);
+  pose.header.stamp = node::time_from_ns(kEpoch);
   pose.seq = 1;
   pose.box = {{0.98, 1.02}, {1.48, 1.52}, {1.56, 1.58}};
   loop.on_pose(pose, kEpoch);
@@ -216,7 +216,7 @@ TEST(TrackerLoop, ACommandMadeAtThePosesArrivalIsTheOneTheLoopWouldMakeLater) {
     p.advance_to(seconds(now));
     const StateBox b = sensor.measure(p.state());
     msg::StateEnclosure pose;
-    pose.header.stamp = plant_node::time_from_ns(now);
+    pose.header.stamp = node::time_from_ns(now);
     pose.seq = seq;
     pose.box = {wire(b(0)), wire(b(1)), wire(b(2))};
     const std::int64_t arrival = now + 300'000;
@@ -231,18 +231,18 @@ TEST(TrackerLoop, ACommandMadeAtThePosesArrivalIsTheOneTheLoopWouldMakeLater) {
     const std::optional<msg::MarkerArray> m = at_arrival.take_markers();
     ASSERT_TRUE(m.has_value()) << seq;
     EXPECT_EQ(m->markers.front().action, msg::Marker::kDeleteAll);
-    EXPECT_EQ(plant_node::to_ns(m->markers.front().header.stamp), arrival);
+    EXPECT_EQ(node::to_ns(m->markers.front().header.stamp), arrival);
     EXPECT_FALSE(at_arrival.take_markers().has_value());  // taken
     if (!a.command) continue;
     msg::Command c = *l.command;
-    EXPECT_EQ(plant_node::to_ns(a.command->header.stamp), arrival);
-    EXPECT_EQ(plant_node::to_ns(c.header.stamp), arrival + 900'000);
-    EXPECT_EQ(plant_node::to_ns(c.start), now + kPeriod);  // both in time
+    EXPECT_EQ(node::to_ns(a.command->header.stamp), arrival);
+    EXPECT_EQ(node::to_ns(c.header.stamp), arrival + 900'000);
+    EXPECT_EQ(node::to_ns(c.start), now + kPeriod);  // both in time
     c.header.stamp = a.command->header.stamp;
     EXPECT_EQ(*a.command, c) << "pose " << seq;
     ++compared;
-    p.submit({c.v, c.u, seconds(plant_node::to_ns(c.start)),
-              static_cast<double>(plant_node::to_ns(c.horizon)) * 1e-9});
+    p.submit({c.v, c.u, seconds(node::to_ns(c.start)),
+              static_cast<double>(node::to_ns(c.horizon)) * 1e-9});
   }
   EXPECT_GT(compared, 50);
   EXPECT_EQ(at_arrival.counters().commands, later.counters().commands);

@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "demo_monitor/tube_containment.hpp"
-#include "plant/plant_topics.hpp"
+#include "node/plant_interface.hpp"
 
 namespace vtt::demo {
 namespace {

@@ -13,8 +13,8 @@
 #include "config/parameter_file.hpp"
 #include "config/yaml_loader.hpp"
 #include "dds/messages/traits.hpp"
+#include "node/planner_interface.hpp"
 #include "planner/plan_messages.hpp"
-#include "planner/planner_topics.hpp"
 #include "scenario/tube_file.hpp"
 
 namespace vtt::planner_node {

@@ -3,20 +3,20 @@
 #include <cstdint>
 
 #include "dds/messages/vtt_msgs.hpp"
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 namespace vtt::plant_node::testing {
 
 inline msg::Command make_command(std::uint64_t seq, double v, double u, std::int64_t start_ns,
                                  std::int64_t horizon_ns, std::int64_t stamp_ns) {
   msg::Command c;
-  c.header.stamp = time_from_ns(stamp_ns);
+  c.header.stamp = node::time_from_ns(stamp_ns);
   c.header.frame_id = "map";
   c.seq = seq;
   c.v = v;
   c.u = u;
-  c.start = time_from_ns(start_ns);
-  c.horizon = duration_from_ns(horizon_ns);
+  c.start = node::time_from_ns(start_ns);
+  c.horizon = node::duration_from_ns(horizon_ns);
   const double h = static_cast<double>(horizon_ns) * 1e-9;
   c.enclosure.push_back({{0.0, h}, {{0, 10}, {0, 10}, {-4, 4}}});
   return c;

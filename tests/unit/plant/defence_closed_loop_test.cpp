@@ -49,7 +49,7 @@ TEST(PlantDefenceClosedLoop, AcceptsEveryCommandOfTheTrackerOnTheReferenceTube) 
   ControllerSettings cs = controller_settings(ref.scenario, ps);  // seed 1, start drawn
   PlantController plant(cs, kEpoch);
   plant.measure();
-  plant.on_tube(planner_node::tube_message(ref.scenario, tube, time_from_ns(kEpoch), "map"),
+  plant.on_tube(planner_node::tube_message(ref.scenario, tube, node::time_from_ns(kEpoch), "map"),
                 kEpoch);
   ASSERT_TRUE(plant.tube_check().has_tube()) << plant.take_events().back().text;
   tracking::TrackerSettings ts;

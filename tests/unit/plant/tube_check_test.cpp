@@ -122,7 +122,7 @@ TEST(TubeCheck, RuleB_RefusesControlsThatLeaveTheTubeWhateverTheClaim) {
   // within 0.15 s.
   c.u = 1.0;
   c.v = 1.0;
-  c.horizon = duration_from_ns(300 * kMs);
+  c.horizon = node::duration_from_ns(300 * kMs);
   c.enclosure.back().time.upper = 0.3 + 1e-6;
   const Verdict v = g.judge(c, kNow, kOwn);
   ASSERT_EQ(v.refusal, Refusal::kNotRevalidated) << v.detail;
@@ -139,11 +139,11 @@ TEST(TubeCheck, RuleB_SimulatesThePlantsOwnScheduleUntilTheStart) {
   // A command of the plant's own schedule, in force until 20 ms after the start of c, turns at
   // the full rate from the pose's time: by the start (20 ms) the heading is 0.02 rad off, fine;
   // but one in force for 0.3 s before the start drives out of the corridor.
-  const std::int64_t start = to_ns(c.start);
+  const std::int64_t start = node::to_ns(c.start);
   const ScheduledControl mild{kEpoch, start + 20 * kMs, 0.5, 1.0};
   EXPECT_TRUE(g.judge(c, kNow, {pose(), kEpoch, std::span(&mild, 1)}).accepted());
   msg::Command late = c;
-  late.start = time_from_ns(start + 300 * kMs);
+  late.start = node::time_from_ns(start + 300 * kMs);
   const ScheduledControl hard{kEpoch, start + 400 * kMs, 1.0, 1.0};
   const Verdict v = g.judge(late, kNow, {pose(), kEpoch, std::span(&hard, 1)});
   ASSERT_EQ(v.refusal, Refusal::kNotRevalidated) << v.detail;

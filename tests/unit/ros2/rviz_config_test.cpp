@@ -11,9 +11,9 @@
 
 #include "config/node_identity.hpp"
 #include "dds/transport/qos_profiles.hpp"
-#include "planner/planner_topics.hpp"
-#include "plant/plant_topics.hpp"
-#include "tracker/tracker_topics.hpp"
+#include "node/planner_interface.hpp"
+#include "node/plant_interface.hpp"
+#include "node/tracker_interface.hpp"
 
 namespace vtt::ros2 {
 namespace {

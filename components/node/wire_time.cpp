@@ -1,9 +1,9 @@
-#include "plant/ros_time.hpp"
+#include "node/wire_time.hpp"
 
 #include <chrono>
 #include <cmath>
 
-namespace vtt::plant_node {
+namespace vtt::node {
 
 namespace {
 constexpr std::int64_t kNsPerSecond = 1'000'000'000;
@@ -35,4 +35,4 @@ std::int64_t wall_clock_ns() {
       .count();
 }
 
-}  // namespace vtt::plant_node
+}  // namespace vtt::node

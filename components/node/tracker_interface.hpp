@@ -3,7 +3,7 @@
 /// the node's config::NodeIdentity (namespace, then remaps; DDS topic "rt" + resolved name), so
 /// under `-r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute. Names below
 /// are for the default namespace.
-/// Time base of every stamp: ROS time = the system clock (plant/ros_time.hpp).
+/// Time base of every stamp: ROS time = the system clock (node/wire_time.hpp).
 ///  - /vtt/tube               vtt_msgs/Tube (subscribed, reliable, transient local)
 ///  - /vtt/pose               vtt_msgs/StateEnclosure (subscribed, deadline = pose period)
 ///  - /vtt/cmd                vtt_msgs/Command (published, deadline = control period): each
@@ -13,13 +13,15 @@
 ///  - /diagnostics            diagnostic_msgs/DiagnosticArray, one status named after the node
 #include <string_view>
 
+#include "node/topics.hpp"
+
 namespace vtt::tracker_node {
 
-inline constexpr std::string_view kTubeTopic = "vtt/tube";
-inline constexpr std::string_view kPoseTopic = "vtt/pose";
-inline constexpr std::string_view kCommandTopic = "vtt/cmd";
+using node::kCommandTopic;
+using node::kDiagnosticsTopic;
+using node::kPoseTopic;
+using node::kTubeTopic;
 inline constexpr std::string_view kMarkersTopic = "vtt/tracker/markers";
-inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
 
 namespace status_key {
 inline constexpr std::string_view kState = "state";  ///< text

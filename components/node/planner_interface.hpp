@@ -13,11 +13,13 @@
 ///                           ("/planner") with the keys below
 #include <string_view>
 
+#include "node/topics.hpp"
+
 namespace vtt::planner_node {
 
-inline constexpr std::string_view kTubeTopic = "vtt/tube";
+using node::kDiagnosticsTopic;
+using node::kTubeTopic;
 inline constexpr std::string_view kMarkersTopic = "vtt/planner/markers";
-inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
 
 namespace status_key {
 inline constexpr std::string_view kState = "state";  ///< planning | solved | <status name>

@@ -1,13 +1,13 @@
 #pragma once
 /// ROS time on the wire: builtin_interfaces/Time is the system clock (CLOCK_REALTIME), which
 /// every process on one machine shares, so a command's start time written by the tracker means
-/// the same instant to the plant. Inside the plant times are int64 nanoseconds since the Unix
+/// the same instant to the plant. Inside a node, times are int64 nanoseconds since the Unix
 /// epoch, which are exact (a double of seconds since 1970 resolves only ~0.2 us).
 #include <cstdint>
 
 #include "dds/messages/standard.hpp"
 
-namespace vtt::plant_node {
+namespace vtt::node {
 
 /// Nanoseconds since the Unix epoch of a Time; precondition: nanosec < 10^9 (validate() checks).
 std::int64_t to_ns(const msg::Time& t);
@@ -22,4 +22,4 @@ std::int64_t seconds_to_ns(double s);
 /// The system clock now, in nanoseconds since the epoch.
 std::int64_t wall_clock_ns();
 
-}  // namespace vtt::plant_node
+}  // namespace vtt::node

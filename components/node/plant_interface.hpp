@@ -7,7 +7,7 @@
 /// 2. /diagnostics stays absolute. A reader that uses these constants with a dds::Participant
 /// resolves them in that participant's namespace ("/" unless given). Names below are for "/".
 ///
-/// Time base of every stamp: ROS time = the system clock (ros_time.hpp).
+/// Time base of every stamp: ROS time = the system clock (node/wire_time.hpp).
 ///  - /vtt/pose               vtt_msgs/StateEnclosure  at the pose rate: a box that contains the
 ///                                                      true state at header.stamp; only once
 ///                                                      the plant has a tube (before, no
@@ -20,16 +20,56 @@
 ///  - /vtt/debug/ground_truth vtt_msgs/StateStamped     the true state: ONLY for tests and figures
 ///  - /diagnostics            diagnostic_msgs/DiagnosticArray, one status named after the node
 ///                            ("/plant") with the keys below
+#include <array>
+#include <cstddef>
 #include <string_view>
+
+#include "node/topics.hpp"
 
 namespace vtt::plant_node {
 
-inline constexpr std::string_view kPoseTopic = "vtt/pose";
+using node::kCommandTopic;
+using node::kDiagnosticsTopic;
+using node::kPoseTopic;
+using node::kTubeTopic;
 inline constexpr std::string_view kPoseMidpointTopic = "vtt/pose_midpoint";
-inline constexpr std::string_view kTubeTopic = "vtt/tube";
-inline constexpr std::string_view kCommandTopic = "vtt/cmd";
 inline constexpr std::string_view kGroundTruthTopic = "vtt/debug/ground_truth";
-inline constexpr std::string_view kDiagnosticsTopic = "/diagnostics";
+
+/// Why the plant refused a command (plant/command_gate.hpp says when each applies).
+enum class Refusal : int {
+  kNonFinite = 0,
+  kOutOfBounds,
+  kBadHorizon,
+  kOldSequence,
+  kExpired,
+  kLate,
+  kTooEarly,
+  kCancelled,
+  kNoTube,
+  kClaimOutsideTube,
+  kNotRevalidated,
+  kMalformed,  ///< dropped by the transport's edge validation (not produced by judge())
+  kFinished,   ///< arrived after the goal was reached (PlantController)
+};
+inline constexpr int kRefusalKinds = 13;
+
+/// Stable snake_case name ("late", "out_of_bounds", ...), used in status keys and logs.
+inline std::string_view to_string(Refusal r) {
+  static constexpr std::array<std::string_view, kRefusalKinds> kNames = {"non_finite",
+                                                                         "out_of_bounds",
+                                                                         "bad_horizon",
+                                                                         "old_sequence",
+                                                                         "expired",
+                                                                         "late",
+                                                                         "too_early",
+                                                                         "cancelled",
+                                                                         "no_tube",
+                                                                         "claim_outside_tube",
+                                                                         "revalidation_failed",
+                                                                         "malformed",
+                                                                         "finished"};
+  return kNames.at(static_cast<std::size_t>(r));
+}
 
 /// Status keys (DiagnosticStatus.values); numbers are decimal integers unless noted.
 namespace status_key {
