@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "core/tracking/scenario_settings.hpp"
+#include "node/tracker_interface.hpp"
 #include "node/wire_time.hpp"
 #include "tracker/tracker_messages.hpp"
-#include "tracker/tracker_topics.hpp"
 
 namespace vtt::tracker_node {
 
@@ -87,7 +87,7 @@ void TrackerLoop::warn_deadline_missed(TickOutput& out) {
 }
 
 void TrackerLoop::restart_after_arrival(TickOutput& out) {
-  // A pose outside the goal after the arrival: a new plant, or the robot was moved to a new
+  // A pose clear of the goal after the arrival: a new plant, or the robot was moved to a new
   // start. A new core tracker on the same tube, as a tracker that has just started: it knows no
   // command in force (restart_unknown_command_s) and searches the whole tube for the robot.
   tracker_.emplace(settings_.tracker, Tube(tracker_->tube()), goal_);
@@ -152,7 +152,9 @@ TickOutput TrackerLoop::tick(std::int64_t now_ns) {
     out.warnings.push_back(std::string("malformed pose ignored: ") + e.what());
     return out;
   }
-  if (arrived() && !subset_of(pose, goal_)) restart_after_arrival(out);
+  // Only a pose clear of the goal is a new start: at the goal, a pose box that sticks out of it
+  // (the sensor's error) is the same robot standing there.
+  if (arrived() && is_empty(intersect(pose, goal_))) restart_after_arrival(out);
   if (!located_) locate_first_pose(pose, out);
   const auto c0 = std::chrono::steady_clock::now();
   tracking::CycleReport r = tracker_->cycle(pose, t_p, t_s);

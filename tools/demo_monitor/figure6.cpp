@@ -1,8 +1,9 @@
 #include "demo_monitor/figure6.hpp"
 
 #include <stdexcept>
-#include <string_view>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "figure/canvas.hpp"
 #include "figure/scene.hpp"
@@ -12,8 +13,8 @@ namespace vtt::demo {
 namespace {
 
 constexpr figure::Color kNoFill{0, 0, 0, 0};
-constexpr figure::Color kReferenceRed{0.9, 0.0, 0.0, 1.0};
-constexpr figure::Color kTruePath{0.35, 0.0, 0.45, 1.0};  // dark violet: distinct from all others
+constexpr figure::Color kReferenceOrange{1.0, 0.6, 0.0, 1.0};
+constexpr figure::Color kTruePath{0.45, 0.0, 0.6, 1.0};  // violet, drawn last: on top of all
 
 Interval interval(const msg::Interval& i) { return Interval(i.lower, i.upper); }
 
@@ -31,22 +32,24 @@ void draw_tube_outlines(figure::Canvas& canvas, const msg::Tube& tube) {
 }
 
 void draw_true_path(figure::Canvas& canvas, const std::vector<TruthSample>& truth) {
-  for (std::size_t i = 1; i < truth.size(); ++i) {
-    canvas.line(truth[i - 1].x, truth[i - 1].y, truth[i].x, truth[i].y, kTruePath, 1.2);
+  std::vector<double> xs;
+  std::vector<double> ys;
+  for (const TruthSample& t : truth) {
+    xs.push_back(t.x);
+    ys.push_back(t.y);
   }
+  canvas.polyline(xs, ys, kTruePath, 2.0);
 }
 
-/// One line of coloured words at the top: what each colour is.
-void draw_legend(figure::Canvas& canvas) {
-  const std::pair<const char*, figure::Color> items[] = {
-      {"obstacles", figure::kObstacleRed}, {"goal", figure::kGoalBlue},
-      {"tube", figure::kTubeBlack},        {"pose enclosure centres", figure::kCentreGreen},
-      {"spline reference", kReferenceRed}, {"true path", kTruePath}};
-  double x = 22;
-  for (const auto& [label, color] : items) {
-    canvas.text(x, 15, label, 12, color);
-    x += 6.3 * static_cast<double>(std::string_view(label).size()) + 18;
-  }
+/// What each colour is, with the mark each is drawn with.
+std::vector<figure::LegendItem> legend() {
+  using Mark = figure::LegendItem::Mark;
+  std::vector<figure::LegendItem> items = figure::world_legend();
+  items.push_back({"tube", Mark::kOutline, figure::kTubeBlack});
+  items.push_back({"pose enclosure centres", Mark::kDot, figure::kCentreGreen});
+  items.push_back({"spline reference", Mark::kDot, kReferenceOrange});
+  items.push_back({"true path", Mark::kLine, kTruePath});
+  return items;
 }
 
 }  // namespace
@@ -56,15 +59,19 @@ void write_figure6(const RunRecord& record, const std::string& path, const std::
   const msg::Tube& tube = *record.tube;
   std::vector<PlanarBox> obstacles;
   for (const msg::PlanarBox& o : tube.obstacles) obstacles.push_back(planar(o));
-  figure::Canvas canvas(path, figure::window_for(planar(tube.workspace)));
+  const std::vector<std::string> caption_lines =
+      figure::wrap_words(caption, figure::caption_chars_per_line(800));
+  figure::Canvas canvas(path, figure::window_for(planar(tube.workspace)), 800,
+                        figure::figure_margins(caption_lines.size()));
   figure::draw_world(canvas, planar(tube.workspace), obstacles, state(tube.initial),
                      state(tube.goal));
   draw_tube_outlines(canvas, tube);
-  for (const Point2& p : record.pose_centres) canvas.dot(p.x, p.y, 1.6, figure::kCentreGreen);
-  for (const Point2& p : record.reference_points) canvas.dot(p.x, p.y, 1.2, kReferenceRed);
+  for (const Point2& p : record.reference_points) canvas.dot(p.x, p.y, 1.2, kReferenceOrange);
+  for (const Point2& p : record.pose_centres) canvas.dot(p.x, p.y, 1.0, figure::kCentreGreen);
   draw_true_path(canvas, record.truth);
-  draw_legend(canvas);
-  figure::draw_caption(canvas, caption);
+  figure::draw_axes(canvas);
+  figure::draw_legend(canvas, legend());
+  figure::draw_caption_lines(canvas, caption_lines);
   canvas.finish();
 }
 

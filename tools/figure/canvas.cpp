@@ -20,29 +20,32 @@ Format format_from_path(const std::string& path) {
 }
 
 namespace {
-int height_for(WorldWindow w, int width_px, int margin_px) {
-  const double inner = width_px - 2.0 * margin_px;
-  return static_cast<int>(std::lround(inner * (w.y_max - w.y_min) / (w.x_max - w.x_min))) +
-         2 * margin_px;
+int height_for(WorldWindow w, int width_px, Margins m) {
+  const double inner = width_px - static_cast<double>(m.left + m.right);
+  return static_cast<int>(std::lround(inner * (w.y_max - w.y_min) / (w.x_max - w.x_min))) + m.top +
+         m.bottom;
 }
 }  // namespace
 
-Canvas::Canvas(const std::string& path, WorldWindow window, int width_px, int margin_px)
+Canvas::Canvas(const std::string& path, WorldWindow window, int width_px, Margins margins)
     : path_(path),
       format_(format_from_path(path)),
       window_(window),
       width_px_(width_px),
       height_px_(0),
-      margin_px_(margin_px),
+      margins_(margins),
       scale_(0),
       surface_(nullptr, cairo_surface_destroy),
       cr_(nullptr, cairo_destroy) {
   if (!(window.x_max > window.x_min) || !(window.y_max > window.y_min)) {
     throw std::invalid_argument("figure: empty world window");
   }
-  if (width_px <= 2 * margin_px) throw std::invalid_argument("figure: width too small");
-  height_px_ = height_for(window, width_px, margin_px);
-  scale_ = (width_px - 2.0 * margin_px) / (window.x_max - window.x_min);
+  if (width_px <= margins.left + margins.right) {
+    throw std::invalid_argument("figure: width too small");
+  }
+  height_px_ = height_for(window, width_px, margins);
+  scale_ = (width_px - static_cast<double>(margins.left + margins.right)) /
+           (window.x_max - window.x_min);
   if (format_ == Format::kSvg) {
     surface_.reset(cairo_svg_surface_create(path.c_str(), width_px_, height_px_));
   } else {
@@ -65,19 +68,24 @@ Canvas::~Canvas() {
   }
 }
 
-double Canvas::to_px_x(double x) const { return margin_px_ + (x - window_.x_min) * scale_; }
+double Canvas::to_px_x(double x) const { return margins_.left + (x - window_.x_min) * scale_; }
 double Canvas::to_px_y(double y) const {
-  return height_px_ - margin_px_ - (y - window_.y_min) * scale_;
+  return height_px_ - margins_.bottom - (y - window_.y_min) * scale_;
 }
 
 void Canvas::set_color(Color c) { cairo_set_source_rgba(cr_.get(), c.r, c.g, c.b, c.a); }
 
 void Canvas::rectangle(double x0, double x1, double y0, double y1, Color fill, Color stroke,
                        double line_px) {
-  cairo_t* cr = cr_.get();
   const double px0 = to_px_x(std::min(x0, x1)), px1 = to_px_x(std::max(x0, x1));
   const double py0 = to_px_y(std::max(y0, y1)), py1 = to_px_y(std::min(y0, y1));
-  cairo_rectangle(cr, px0, py0, px1 - px0, py1 - py0);
+  pixel_rectangle(px0, py0, px1 - px0, py1 - py0, fill, stroke, line_px);
+}
+
+void Canvas::pixel_rectangle(double px, double py, double w, double h, Color fill, Color stroke,
+                             double line_px) {
+  cairo_t* cr = cr_.get();
+  cairo_rectangle(cr, px, py, w, h);
   if (fill.a > 0) {
     set_color(fill);
     if (line_px > 0) {
@@ -95,20 +103,54 @@ void Canvas::rectangle(double x0, double x1, double y0, double y1, Color fill, C
 }
 
 void Canvas::dot(double x, double y, double radius_px, Color color) {
+  pixel_dot(to_px_x(x), to_px_y(y), radius_px, color);
+}
+
+void Canvas::pixel_dot(double px, double py, double radius_px, Color color) {
   cairo_t* cr = cr_.get();
   cairo_new_sub_path(cr);
-  cairo_arc(cr, to_px_x(x), to_px_y(y), radius_px, 0, 2 * M_PI);
+  cairo_arc(cr, px, py, radius_px, 0, 2 * M_PI);
   set_color(color);
   cairo_fill(cr);
 }
 
 void Canvas::line(double x0, double y0, double x1, double y1, Color color, double line_px) {
+  pixel_line(to_px_x(x0), to_px_y(y0), to_px_x(x1), to_px_y(y1), color, line_px);
+}
+
+void Canvas::polyline(const std::vector<double>& xs, const std::vector<double>& ys, Color color,
+                      double line_px) {
+  const std::size_t n = std::min(xs.size(), ys.size());
+  if (n < 2) return;
   cairo_t* cr = cr_.get();
-  cairo_move_to(cr, to_px_x(x0), to_px_y(y0));
-  cairo_line_to(cr, to_px_x(x1), to_px_y(y1));
+  cairo_move_to(cr, to_px_x(xs[0]), to_px_y(ys[0]));
+  for (std::size_t i = 1; i < n; ++i) cairo_line_to(cr, to_px_x(xs[i]), to_px_y(ys[i]));
+  set_color(color);
+  cairo_set_line_width(cr, line_px);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_stroke(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+}
+
+void Canvas::pixel_line(double px0, double py0, double px1, double py1, Color color,
+                        double line_px) {
+  cairo_t* cr = cr_.get();
+  cairo_move_to(cr, px0, py0);
+  cairo_line_to(cr, px1, py1);
   set_color(color);
   cairo_set_line_width(cr, line_px);
   cairo_stroke(cr);
+}
+
+double Canvas::text_width(const std::string& text, double size_px) {
+  cairo_t* cr = cr_.get();
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size_px);
+  cairo_text_extents_t e{};
+  cairo_text_extents(cr, text.c_str(), &e);
+  return e.x_advance;
 }
 
 void Canvas::text(double px, double py, const std::string& text, double size_px, Color color) {

@@ -74,13 +74,19 @@ Options parse(std::vector<std::string> args) {
 void render(const vtt::scenario::TubeFile& f, const std::string& path, int width,
             const std::string& caption) {
   using namespace vtt::figure;
-  Canvas canvas(path, window_for(f.workspace), width);
+  const std::vector<std::string> lines = wrap_words(
+      caption.empty()
+          ? f.scenario_name + ": " + std::to_string(f.tube.boxes.size()) + " validated tube boxes"
+          : caption,
+      caption_chars_per_line(width));
+  Canvas canvas(path, window_for(f.workspace), width, figure_margins(lines.size()));
   draw_world(canvas, f.workspace, f.obstacles, f.initial, f.goal);
   draw_tube(canvas, f.tube);
-  draw_caption(canvas, caption.empty()
-                           ? f.scenario_name + ": " + std::to_string(f.tube.boxes.size()) +
-                                 " validated tube boxes"
-                           : caption);
+  draw_axes(canvas);
+  std::vector<LegendItem> legend = world_legend();
+  for (const LegendItem& item : tube_legend()) legend.push_back(item);
+  draw_legend(canvas, legend);
+  draw_caption_lines(canvas, lines);
   canvas.finish();
 }
 

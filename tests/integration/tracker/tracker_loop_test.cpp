@@ -88,8 +88,7 @@ TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
       EXPECT_EQ(c.plan_id, 7U);
       ASSERT_FALSE(c.enclosure.empty());
       EXPECT_EQ(c.enclosure.front().time.lower, 0.0);
-      EXPECT_EQ(node::seconds_to_ns(c.enclosure.back().time.upper),
-                node::to_ns(c.horizon));
+      EXPECT_EQ(node::seconds_to_ns(c.enclosure.back().time.upper), node::to_ns(c.horizon));
       EXPECT_GT(node::to_ns(c.start), now + 2'000'000);  // it can still arrive in time
       refused += p.submit({c.v, c.u, seconds(node::to_ns(c.start)),
                            static_cast<double>(node::to_ns(c.horizon)) * 1e-9})
@@ -110,20 +109,27 @@ TEST(TrackerLoop, DrivesThePlantToTheGoalThenStopsCommandingWhenPosesStop) {
   EXPECT_EQ(loop.counters().pose_timeouts, 1U);
   EXPECT_EQ(loop.status("/tracker", now).status.at(0).level, msg::DiagnosticStatus::kOk);
 
-  // A new plant at the start (poses outside the goal again): the tube is tracked again.
-  now += 400'000'000;
-  loop.on_pose(pose_at(1.0, 1.0, 1.5707963, 1, now), now + 1'000'000);
-  const TickOutput again = loop.tick(now + 2'000'000);
   const auto said = [](const TickOutput& o, const std::string& what) {
     return std::any_of(o.log.begin(), o.log.end(),
                        [&](const std::string& l) { return l.find(what) != std::string::npos; });
   };
+  // The same robot at the goal, its pose box sticking out of it (the sensor's error): nothing new.
+  const StateBox goal = plant::goal_at_end(corridor(1.0), 0.25);
+  now += 400'000'000;
+  loop.on_pose(pose_at(1.0, goal(1).upper() - 0.01, 1.5707963, 1, now), now + 1'000'000);
+  EXPECT_FALSE(said(loop.tick(now + 2'000'000), "tracking the tube again"));
+  EXPECT_TRUE(loop.arrived());
+
+  // A new plant at the start (poses clear of the goal): the tube is tracked again.
+  now += 400'000'000;
+  loop.on_pose(pose_at(1.0, 1.0, 1.5707963, 2, now), now + 1'000'000);
+  const TickOutput again = loop.tick(now + 2'000'000);
   EXPECT_TRUE(said(again, "tracking the tube again")) << loop.state_text();
   ASSERT_TRUE(again.command.has_value()) << loop.state_text();
   EXPECT_FALSE(loop.arrived());
   // It knows no command in force for restart_unknown_command_s (a stop until then), then drives.
   double v = again.command->v;
-  for (std::uint64_t k = 2; k < 120 && v == 0.0; ++k) {
+  for (std::uint64_t k = 3; k < 120 && v == 0.0; ++k) {
     now += kPeriod;
     loop.on_pose(pose_at(1.0, 1.0, 1.5707963, k, now), now + 1'000'000);
     const TickOutput o = loop.tick(now + 2'000'000);

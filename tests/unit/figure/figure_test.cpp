@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "figure/scene.hpp"
 
@@ -80,6 +82,55 @@ TEST(Figure5, ColoursWhereTheSceneIs) {
   EXPECT_NE(text.str().find("<svg"), std::string::npos);
   std::filesystem::remove(png);
   std::filesystem::remove(svg);
+}
+
+TEST(FigureCaption, WrapsAtSpacesWithinTheWidthAndKeepsEveryWord) {
+  const std::string text =
+      "Figure 6 (vtt_demo): goal reached, 3208/3208 ground-truth samples inside";
+  const std::vector<std::string> lines = wrap_words(text, 20);
+  std::string joined;
+  for (const std::string& l : lines) {
+    EXPECT_LE(l.size(), 20u) << l;
+    joined += (joined.empty() ? "" : " ") + l;
+  }
+  EXPECT_EQ(joined, text);
+  EXPECT_EQ(wrap_words("a-word-longer-than-the-width x", 5),
+            (std::vector<std::string>{"a-word-longer-than-the-width", "x"}));
+  EXPECT_GT(figure_margins(3).bottom, figure_margins(1).bottom);  // room for every line
+}
+
+TEST(Figure5, AxesAndLegendAreDrawnOutsideTheWindow) {
+  // The same scene with axes, legend and a caption: the window moves in by the margins, and
+  // pixels left of it and below it are no longer all white (tick labels, "x [m]").
+  const std::string png = (std::filesystem::temp_directory_path() / "vtt_axes_test.png").string();
+  {
+    Canvas canvas(png, window_for(planar(0, 10, 0, 10)), 800, figure_margins(2));
+    draw_world(canvas, planar(0, 10, 0, 10), {}, state(0.5, 1, 0.5, 1), state(7, 9, 1, 3));
+    draw_axes(canvas);
+    draw_legend(canvas, world_legend());
+    draw_caption_lines(canvas, {"line one", "line two"});
+    canvas.finish();
+  }
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(s);
+  const int h = cairo_image_surface_get_height(s);
+  const auto dark_pixels = [&](int x0, int x1, int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y) {
+      const auto* row = reinterpret_cast<const std::uint32_t*>(
+          cairo_image_surface_get_data(s) +
+          static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s));
+      for (int x = x0; x < x1; ++x) n += (row[x] & 0xff) < 128 ? 1 : 0;
+    }
+    return n;
+  };
+  const Margins m = figure_margins(2);
+  EXPECT_GT(dark_pixels(0, m.left - 2, m.top, h - m.bottom), 20);        // y tick labels
+  EXPECT_GT(dark_pixels(m.left, w - m.right, h - m.bottom + 2, h), 40);  // x labels, caption
+  EXPECT_GT(dark_pixels(0, w, 0, m.top - 2), 20);                        // the legend
+  cairo_surface_destroy(s);
+  std::filesystem::remove(png);
 }
 
 TEST(Figure5, BadOutputNamesAreErrors) {
