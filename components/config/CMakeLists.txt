@@ -5,7 +5,6 @@ vtt_add_library(config
     config_error.cpp
     config_node.cpp
     node_identity.cpp
-    node_main.cpp
     node_parameters.cpp
     parameter_file.cpp
     parameter_set.cpp

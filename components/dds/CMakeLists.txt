@@ -14,7 +14,6 @@ vtt_add_library(dds_transport
     transport/callback_guard.cpp
     transport/command_line.cpp
     transport/guid.cpp
-    transport/node_command_line.cpp
     transport/participant_options.cpp
     transport/qos_policy_name.cpp
     transport/qos_profile.cpp

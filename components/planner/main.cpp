@@ -4,8 +4,8 @@
 #include <memory>
 #include <optional>
 
-#include "config/node_main.hpp"
-#include "dds/transport/node_command_line.hpp"
+#include "node/node_command_line.hpp"
+#include "node/node_main.hpp"
 #include "planner/dds_plan_publisher.hpp"
 #include "planner/planner_node.hpp"
 #include "scenario/scenario_loader.hpp"
@@ -46,11 +46,11 @@ arguments or configuration (file:line: problem).
 )";
 
 int run(int argc, char** argv) {
-  const std::optional<vtt::dds::NodeCommandLine> command_line =
-      vtt::dds::read_node_command_line(argc, argv, "planner",
-                                       {{"--scenario", "scenario_file"},
-                                        {"--save-tube", "save_tube"},
-                                        {"--dry-run", "dry_run", /*flag=*/true}});
+  const std::optional<vtt::node::NodeCommandLine> command_line =
+      vtt::node::read_node_command_line(argc, argv, "planner",
+                                        {{"--scenario", "scenario_file"},
+                                         {"--save-tube", "save_tube"},
+                                         {"--dry-run", "dry_run", /*flag=*/true}});
   if (!command_line) {
     std::cout << kUsage << '\n' << vtt::planner_node::planner_parameters_help();
     return 0;
@@ -58,7 +58,7 @@ int run(int argc, char** argv) {
   const vtt::planner_node::PlannerSettings settings =
       vtt::planner_node::planner_settings_from(command_line->parameters);
   const vtt::Scenario scenario = vtt::scenario::load_scenario(settings.scenario_file);
-  const std::atomic<bool>& stop = vtt::config::stop_flag_on_signals();
+  const std::atomic<bool>& stop = vtt::node::stop_flag_on_signals();
   std::unique_ptr<vtt::planner_node::DdsPlanPublisher> publisher;
   if (!settings.dry_run) {
     publisher = std::make_unique<vtt::planner_node::DdsPlanPublisher>(
@@ -73,5 +73,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vtt::config::run_node_main("vtt_planner", [&] { return run(argc, argv); });
+  return vtt::node::run_node_main("vtt_planner", [&] { return run(argc, argv); });
 }

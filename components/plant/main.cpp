@@ -3,8 +3,8 @@
 #include <iostream>
 #include <optional>
 
-#include "config/node_main.hpp"
-#include "dds/transport/node_command_line.hpp"
+#include "node/node_command_line.hpp"
+#include "node/node_main.hpp"
 #include "plant/plant_node.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -39,8 +39,8 @@ max_run_time_s or a run-time failure, 2 bad arguments or configuration (file:lin
 )";
 
 int run(int argc, char** argv) {
-  const std::optional<vtt::dds::NodeCommandLine> command_line =
-      vtt::dds::read_node_command_line(argc, argv, "plant", {{"--scenario", "scenario_file"}});
+  const std::optional<vtt::node::NodeCommandLine> command_line =
+      vtt::node::read_node_command_line(argc, argv, "plant", {{"--scenario", "scenario_file"}});
   if (!command_line) {
     std::cout << kUsage << '\n' << vtt::plant_node::plant_parameters_help();
     return 0;
@@ -48,7 +48,7 @@ int run(int argc, char** argv) {
   const vtt::plant_node::PlantSettings settings =
       vtt::plant_node::plant_settings_from(command_line->parameters);
   const vtt::Scenario scenario = vtt::scenario::load_scenario(settings.scenario_file);
-  const std::atomic<bool>& stop = vtt::config::stop_flag_on_signals();
+  const std::atomic<bool>& stop = vtt::node::stop_flag_on_signals();
   vtt::plant_node::PlantNode node(command_line->participant, command_line->identity, settings,
                                   scenario);
   return node.run(stop, std::cout, std::cerr);
@@ -57,5 +57,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vtt::config::run_node_main("vtt_plant", [&] { return run(argc, argv); });
+  return vtt::node::run_node_main("vtt_plant", [&] { return run(argc, argv); });
 }

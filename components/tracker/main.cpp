@@ -3,8 +3,8 @@
 #include <iostream>
 #include <optional>
 
-#include "config/node_main.hpp"
-#include "dds/transport/node_command_line.hpp"
+#include "node/node_command_line.hpp"
+#include "node/node_main.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "tracker/tracker_node.hpp"
 
@@ -44,8 +44,8 @@ max_run_time_s or a run-time failure, 2 bad arguments or configuration (file:lin
 )";
 
 int run(int argc, char** argv) {
-  const std::optional<vtt::dds::NodeCommandLine> command_line =
-      vtt::dds::read_node_command_line(argc, argv, "tracker", {{"--scenario", "scenario_file"}});
+  const std::optional<vtt::node::NodeCommandLine> command_line =
+      vtt::node::read_node_command_line(argc, argv, "tracker", {{"--scenario", "scenario_file"}});
   if (!command_line) {
     std::cout << kUsage << '\n' << vtt::tracker_node::tracker_parameters_help();
     return 0;
@@ -53,7 +53,7 @@ int run(int argc, char** argv) {
   const vtt::tracker_node::NodeSettings settings =
       vtt::tracker_node::node_settings_from(command_line->parameters);
   const vtt::Scenario scenario = vtt::scenario::load_scenario(settings.scenario_file);
-  const std::atomic<bool>& stop = vtt::config::stop_flag_on_signals();
+  const std::atomic<bool>& stop = vtt::node::stop_flag_on_signals();
   vtt::tracker_node::TrackerNode node(command_line->participant, command_line->identity, settings,
                                       scenario);
   return node.run(stop, std::cout, std::cerr);
@@ -62,5 +62,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vtt::config::run_node_main("vtt_tracker", [&] { return run(argc, argv); });
+  return vtt::node::run_node_main("vtt_tracker", [&] { return run(argc, argv); });
 }

@@ -12,7 +12,7 @@
 #include "config/ros_arguments.hpp"
 #include "dds/transport/participant_options.hpp"
 
-namespace vtt::dds {
+namespace vtt::node {
 
 /// A program option that sets a parameter over the parameter files and -p: "--scenario FILE"
 /// sets the string parameter "scenario_file"; a flag ("--dry-run", no value) sets a boolean
@@ -25,9 +25,9 @@ struct ParameterOption {
 
 struct NodeCommandLine {
   config::RosArguments ros;
-  config::NodeIdentity identity;    ///< the default name (and "/") after -r __node:= / __ns:=
-  ParticipantOptions participant;   ///< node name and namespace are the identity's
-  config::ParameterSet parameters;  ///< the node's parameters, then the ParameterOptions given
+  config::NodeIdentity identity;        ///< the default name (and "/") after -r __node:= / __ns:=
+  dds::ParticipantOptions participant;  ///< node name and namespace are the identity's
+  config::ParameterSet parameters;      ///< the node's parameters, then the ParameterOptions given
 };
 
 /// Reads argv of the node `default_name`. Returns nullopt when the program arguments hold
@@ -38,4 +38,4 @@ std::optional<NodeCommandLine> read_node_command_line(int argc, char** argv,
                                                       const std::string& default_name,
                                                       const std::vector<ParameterOption>& options);
 
-}  // namespace vtt::dds
+}  // namespace vtt::node

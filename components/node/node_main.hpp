@@ -5,7 +5,7 @@
 #include <functional>
 #include <string_view>
 
-namespace vtt::config {
+namespace vtt::node {
 
 /// Makes stdout line-buffered, so every log line reaches a launcher's pipe when it happens, then
 /// returns run_main(program, body).
@@ -16,4 +16,4 @@ int run_node_main(std::string_view program, const std::function<int()>& body);
 /// signal ends the process the default way.
 const std::atomic<bool>& stop_flag_on_signals();
 
-}  // namespace vtt::config
+}  // namespace vtt::node

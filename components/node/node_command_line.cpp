@@ -1,4 +1,4 @@
-#include "dds/transport/node_command_line.hpp"
+#include "node/node_command_line.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -9,7 +9,7 @@
 #include "config/share_dir.hpp"
 #include "dds/transport/command_line.hpp"
 
-namespace vtt::dds {
+namespace vtt::node {
 namespace {
 
 bool wants_help(const std::vector<std::string>& args) {
@@ -39,13 +39,13 @@ std::optional<NodeCommandLine> read_node_command_line(int argc, char** argv,
       overrides.push_back({option.parameter, true, {}});
     }
   }
-  ParticipantOptions participant;
+  dds::ParticipantOptions participant;
   try {
-    participant = participant_options_from_environment(default_name);
-    consume_participant_args(args, participant);
+    participant = dds::participant_options_from_environment(default_name);
+    dds::consume_participant_args(args, participant);
     for (const ParameterOption& option : options) {
       if (option.flag) continue;
-      if (auto value = consume_option(args, option.option)) {
+      if (auto value = dds::consume_option(args, option.option)) {
         overrides.push_back({option.parameter, std::move(*value), {}});
       }
     }
@@ -66,4 +66,4 @@ std::optional<NodeCommandLine> read_node_command_line(int argc, char** argv,
                          std::move(parameters)};
 }
 
-}  // namespace vtt::dds
+}  // namespace vtt::node

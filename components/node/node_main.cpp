@@ -1,11 +1,11 @@
-#include "config/node_main.hpp"
+#include "node/node_main.hpp"
 
 #include <csignal>
 #include <cstdio>
 
 #include "config/run_main.hpp"
 
-namespace vtt::config {
+namespace vtt::node {
 namespace {
 
 std::atomic<bool> g_stop{false};  // lock-free, so setting it is async-signal-safe
@@ -17,7 +17,7 @@ extern "C" void request_stop(int /*signo*/) { g_stop.store(true); }
 
 int run_node_main(std::string_view program, const std::function<int()>& body) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  return run_main(program, body);
+  return config::run_main(program, body);
 }
 
 const std::atomic<bool>& stop_flag_on_signals() {
@@ -26,4 +26,4 @@ const std::atomic<bool>& stop_flag_on_signals() {
   return g_stop;
 }
 
-}  // namespace vtt::config
+}  // namespace vtt::node
