@@ -8,6 +8,7 @@ vtt_add_library(config
     node_parameters.cpp
     parameter_file.cpp
     parameter_set.cpp
+    parameter_table.cpp
     path_parameter.cpp
     parameter_value.cpp
     ros_arguments.cpp

@@ -8,138 +8,113 @@
 #include <string_view>
 #include <vector>
 
-#include "config/path_parameter.hpp"
+#include "config/parameter_table.hpp"
 #include "core/interval/box.hpp"
 #include "node/wire_time.hpp"
 
 namespace vtt::plant_node {
 
-using config::path_parameter;
-
 namespace {
+
+using S = PlantSettings;
+using Table = config::ParameterTable<S>;
+using config::between;
+using config::positive_up_to;
 
 // Durations are capped so that every one converts to int64 nanoseconds (seconds_to_ns) with room
 // to add them to a clock reading; 10^6 s is far beyond any run.
 constexpr double kMaxSeconds = 1e6;
 // A loop period below this would spin a core without doing anything useful.
-constexpr double kMinLoopPeriodS = 1e-4;
+constexpr config::Range kLoopPeriod = positive_up_to(kMaxSeconds, 1e-4);
 // The disturbance is redrawn every switch period: far shorter would redraw millions of times
-// per pose period (a period of 1e-300 s would hang the process).
-constexpr double kMinSwitchPeriodS = 1e-6;
+// per pose period (a period of 1e-300 s hung the process).
+constexpr config::Range kSwitchPeriod = positive_up_to(kMaxSeconds, 1e-6);
 // Far beyond any negative test (25x); keeps the applied bounds finite.
 constexpr double kMaxDisturbanceScale = 1e3;
-// The spellings each mode parameter accepts (plant::to_string's).
-constexpr std::string_view kDisturbanceModes = "none, uniform, bang_bang, worst_case";
-constexpr std::string_view kSensorModes = "uniform, corner";
 
-double positive_or(const config::ParameterSet& p, std::string_view name, double fallback,
-                   double min = 0.0) {
-  if (!p.has(name)) return fallback;
-  const double value = p.required_positive(name);
-  if (value < min || value > kMaxSeconds) {
-    (void)p.required_in_range<double>(name, min, kMaxSeconds);  // throws, at the value's line
-  }
-  return value;
+// [x, y, theta], and where it was set: a start outside the scenario's initial box is reported
+// there once the scenario is read (controller_settings).
+Table::Entry initial_state() {
+  return {"initial_state", "[x, y, theta] true start; default: random in the initial box",
+          [](const S&) { return std::string(); },
+          [](const config::ParameterSet& p, S& s) {
+            const auto v = p.required<std::vector<double>>("initial_state");
+            if (v.size() != 3) p.fail(*p.find("initial_state"), "expected 3 numbers [x, y, theta]");
+            s.initial_state = Eigen::Vector3d(v[0], v[1], v[2]);
+            s.initial_state_where = p.find("initial_state")->where;
+          }};
 }
 
-double non_negative_or(const config::ParameterSet& p, std::string_view name, double fallback) {
-  if (!p.has(name)) return fallback;
-  return p.required_in_range<double>(name, 0.0, kMaxSeconds);
+// The tracker answers each pose with one command: a deadline on /vtt/cmd shorter than the pose
+// period is missed on every pose (the plant's side of the shared timing; the tracker checks
+// its side).
+std::string deadline_rule(const S& s) {
+  if (s.command_deadline_s >= s.pose_period_s) return "";
+  return "must be >= pose_period_s (" + config::shown_number(s.pose_period_s) +
+         ": one command comes per pose), got " + config::shown_number(s.command_deadline_s);
 }
 
-/// A mode parameter spelt as its to_string; `choices` lists the accepted spellings.
-template <class Mode>
-Mode mode_or(const config::ParameterSet& p, std::string_view name, Mode fallback,
-             std::optional<Mode> (*named)(std::string_view), std::string_view choices) {
-  if (!p.has(name)) return fallback;
-  const std::string text = p.required<std::string>(name);
-  const std::optional<Mode> mode = named(text);
-  if (!mode) {
-    p.fail(*p.find(name), "expected one of " + std::string(choices) + ", got \"" + text + "\"");
-  }
-  return *mode;
-}
-
-tracking::CoverDims containment_from(const config::ParameterSet& p) {
-  const std::string text = p.optional<std::string>("containment", "pose");
-  if (text == "pose") return tracking::CoverDims::kPose;
-  if (text == "position") return tracking::CoverDims::kPosition;
-  p.fail(*p.find("containment"),
-         "expected pose or position (as the tracker's containment), got \"" + text + "\"");
-}
-
-std::size_t boxes_or(const config::ParameterSet& p, std::string_view name, std::size_t fallback) {
-  if (!p.has(name)) return fallback;
-  return static_cast<std::size_t>(p.required_in_range<int>(name, 0, 1'000'000));
-}
-
-std::optional<Eigen::Vector3d> initial_state_from(const config::ParameterSet& p) {
-  if (!p.has("initial_state")) return std::nullopt;
-  const auto v = p.required<std::vector<double>>("initial_state");
-  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
-    p.fail(*p.find("initial_state"), "expected 3 finite numbers [x, y, theta]");
-  }
-  return Eigen::Vector3d(v[0], v[1], v[2]);
+const Table& table() {
+  static const Table kTable(
+      "/plant",
+      {Table::path("scenario_file", &S::scenario_file, "bounds, disturbance, sensor, start, goal"),
+       Table::path("qos_file", &S::qos_file, "QoS profiles (config/qos/vtt.yaml)"),
+       Table::value("frame_id", &S::frame_id, "frame of the published poses"),
+       Table::value("seed", &S::seed, "disturbance, sensor offsets, initial state"),
+       initial_state(),
+       Table::number("pose_period_s", &S::pose_period_s, kLoopPeriod, "s", "pose enclosure period"),
+       Table::number("ground_truth_period_s", &S::ground_truth_period_s, kLoopPeriod, "s",
+                     "ground-truth period on the debug topic"),
+       Table::number("status_period_s", &S::status_period_s, kLoopPeriod, "s",
+                     "/diagnostics period"),
+       Table::number("command_deadline_s", &S::command_deadline_s, positive_up_to(kMaxSeconds), "s",
+                     "requested deadline on /vtt/cmd, >= pose_period_s; a miss brakes at once"),
+       Table::number("max_command_horizon_s", &S::max_command_horizon_s,
+                     positive_up_to(kMaxSeconds), "s", "longer command horizons are refused"),
+       Table::number("max_command_lead_s", &S::max_command_lead_s, between(0, kMaxSeconds), "s",
+                     "commands starting further ahead are refused"),
+       Table::number("disturbance_switch_period_s", &S::disturbance_switch_period_s, kSwitchPeriod,
+                     "s", "the disturbance is redrawn this often"),
+       Table::choice("disturbance_mode", &S::disturbance_mode,
+                     {{"none", plant::DisturbanceMode::kNone},
+                      {"uniform", plant::DisturbanceMode::kUniform},
+                      {"bang_bang", plant::DisturbanceMode::kBangBang},
+                      {"worst_case", plant::DisturbanceMode::kWorstCase}},
+                     "worst_case is always at the bounds,\n"
+                     "switches after random times in (0, 2 switch periods], and picks the corner\n"
+                     "that pushes the car away from the centre of its tube box (adversarial is\n"
+                     "not accepted: it needs an adversary before the first tube)"),
+       Table::number("applied_disturbance_scale", &S::applied_disturbance_scale,
+                     between(0, kMaxDisturbanceScale), "",
+                     "the car applies the scenario's (declared) disturbance bounds\n"
+                     "times this; above 1 it simulates beyond the declared bounds (warned at\n"
+                     "start; negative tests), the plant's own check keeps the declared"),
+       Table::choice(
+           "sensor_mode", &S::sensor_mode,
+           {{"uniform", plant::SensorMode::kUniform}, {"corner", plant::SensorMode::kCorner}},
+           "where the truth lies in the pose enclosure;\n"
+           "corner: exactly on a random corner"),
+       Table::number("max_run_time_s", &S::max_run_time_s, positive_up_to(kMaxSeconds), "s",
+                     "exit 1 if the goal is not reached by then, or by twice a\n"
+                     "longer tube's duration after the tube arrived"),
+       Table::number("linger_s", &S::linger_s, between(0, kMaxSeconds), "s",
+                     "keep publishing after the goal, then exit 0"),
+       Table::choice(
+           "containment", &S::containment,
+           {{"pose", tracking::CoverDims::kPose}, {"position", tracking::CoverDims::kPosition}},
+           "what the plant's own check of every command against the\n"
+           "tube means by inside (the tracker's value)"),
+       Table::number("tube_check_behind_boxes", &S::tube_check_behind_boxes, between(0, 1'000'000),
+                     "", "tube boxes before the robot's own box counted as the tube"),
+       Table::number("tube_check_ahead_boxes", &S::tube_check_ahead_boxes, between(0, 1'000'000),
+                     "", "tube boxes after it counted as the tube")},
+      {{{"command_deadline_s", "pose_period_s"}, &deadline_rule}});
+  return kTable;
 }
 
 }  // namespace
 
-PlantSettings plant_settings_from(const config::ParameterSet& p) {
-  p.expect_only({"scenario_file",
-                 "qos_file",
-                 "frame_id",
-                 "seed",
-                 "initial_state",
-                 "pose_period_s",
-                 "ground_truth_period_s",
-                 "status_period_s",
-                 "command_deadline_s",
-                 "max_command_horizon_s",
-                 "max_command_lead_s",
-                 "disturbance_switch_period_s",
-                 "disturbance_mode",
-                 "applied_disturbance_scale",
-                 "sensor_mode",
-                 "max_run_time_s",
-                 "linger_s",
-                 "containment",
-                 "tube_check_behind_boxes",
-                 "tube_check_ahead_boxes"});
-  PlantSettings s;
-  s.scenario_file = path_parameter(p, "scenario_file");
-  s.qos_file = path_parameter(p, "qos_file");
-  s.frame_id = p.optional<std::string>("frame_id", s.frame_id);
-  s.seed = p.optional<std::uint64_t>("seed", s.seed);
-  s.initial_state = initial_state_from(p);
-  if (s.initial_state) s.initial_state_where = p.find("initial_state")->where;
-  s.pose_period_s = positive_or(p, "pose_period_s", s.pose_period_s, kMinLoopPeriodS);
-  s.ground_truth_period_s =
-      positive_or(p, "ground_truth_period_s", s.ground_truth_period_s, kMinLoopPeriodS);
-  s.status_period_s = positive_or(p, "status_period_s", s.status_period_s, kMinLoopPeriodS);
-  s.command_deadline_s = positive_or(p, "command_deadline_s", s.command_deadline_s);
-  s.max_command_horizon_s = positive_or(p, "max_command_horizon_s", s.max_command_horizon_s);
-  s.max_command_lead_s = non_negative_or(p, "max_command_lead_s", s.max_command_lead_s);
-  s.disturbance_switch_period_s = positive_or(p, "disturbance_switch_period_s",
-                                              s.disturbance_switch_period_s, kMinSwitchPeriodS);
-  s.disturbance_mode = mode_or(p, "disturbance_mode", s.disturbance_mode,
-                               &plant::disturbance_mode_named, kDisturbanceModes);
-  if (s.disturbance_mode == plant::DisturbanceMode::kAdversarial) {
-    p.fail(*p.find("disturbance_mode"),
-           "adversarial needs an adversary before the first tube; worst_case is adversarial "
-           "with a random corner until the tube is known");
-  }
-  s.applied_disturbance_scale =
-      p.has("applied_disturbance_scale")
-          ? p.required_in_range<double>("applied_disturbance_scale", 0.0, kMaxDisturbanceScale)
-          : s.applied_disturbance_scale;
-  s.sensor_mode = mode_or(p, "sensor_mode", s.sensor_mode, &plant::sensor_mode_named, kSensorModes);
-  s.max_run_time_s = positive_or(p, "max_run_time_s", s.max_run_time_s);
-  s.linger_s = non_negative_or(p, "linger_s", s.linger_s);
-  s.containment = containment_from(p);
-  s.tube_check_behind_boxes = boxes_or(p, "tube_check_behind_boxes", s.tube_check_behind_boxes);
-  s.tube_check_ahead_boxes = boxes_or(p, "tube_check_ahead_boxes", s.tube_check_ahead_boxes);
-  return s;
-}
+PlantSettings plant_settings_from(const config::ParameterSet& p) { return table().read(p); }
 
 ControllerSettings controller_settings(const Scenario& scenario, const PlantSettings& settings) {
   ControllerSettings c;
@@ -183,38 +158,6 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   return c;
 }
 
-std::string plant_parameters_help() {
-  return R"(Parameters (ROS 2 parameter file, block /plant; -p name:=value overrides):
-  scenario_file                path (required): bounds, disturbance, sensor, start, goal
-  qos_file                     path (required): QoS profiles (config/qos/vtt.yaml)
-  frame_id                     frame of the published poses (map)
-  seed                         disturbance, sensor offsets, initial state (1)
-  initial_state                [x, y, theta] true start; default: random in the initial box
-  pose_period_s                pose enclosure period (0.02)
-  ground_truth_period_s        ground-truth period on the debug topic (0.01)
-  status_period_s              /diagnostics period (0.2)
-  command_deadline_s           requested deadline on /vtt/cmd; a miss brakes at once (0.08)
-  max_command_horizon_s        longer command horizons are refused (0.5)
-  max_command_lead_s           commands starting further ahead are refused (0.5)
-  disturbance_switch_period_s  the disturbance is redrawn this often (0.005)
-  disturbance_mode             none | uniform | bang_bang | worst_case (worst_case): worst_case
-                               is always at the bounds, switches after random times in
-                               (0, 2 switch periods], and picks the corner that pushes the car
-                               away from the centre of its tube box
-  applied_disturbance_scale    the car applies the scenario's (declared) disturbance bounds times
-                               this (1); above 1 it simulates beyond the declared bounds (warned
-                               at start; negative tests), the plant's own check keeps the declared
-  sensor_mode                  uniform | corner: where the truth lies in the pose enclosure;
-                               corner: exactly on a random corner (corner)
-  max_run_time_s               exit 1 if the goal is not reached by then (120), or by twice a
-                               longer tube's duration after the tube arrived
-  linger_s                     keep publishing after the goal, then exit 0 (0.5)
-  containment                  pose | position: what the plant's own check of every command
-                               against the tube means by inside (the tracker's value) (pose)
-  tube_check_behind_boxes      tube boxes before the robot's own box counted as the tube (8)
-  tube_check_ahead_boxes       tube boxes after it counted as the tube (24)
-Relative paths in a parameter file are relative to that file's folder.
-)";
-}
+std::string plant_parameters_help() { return table().help(); }
 
 }  // namespace vtt::plant_node

@@ -1,187 +1,161 @@
 #include "tracker/node_settings.hpp"
 
-#include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "config/path_parameter.hpp"
+#include "config/parameter_table.hpp"
 
 namespace vtt::tracker_node {
 
-using config::path_parameter;
-
 namespace {
+
+using S = NodeSettings;
+using T = tracking::TrackerSettings;
+using Table = config::ParameterTable<S>;
+using config::member;
+using config::positive_up_to;
 
 // Durations and lengths are capped at a value far beyond any run, so none overflows when the loop
 // converts it to nanoseconds or adds it to a clock reading.
 constexpr double kMaxValue = 1e6;
+constexpr config::Range kPositive = positive_up_to(kMaxValue);
 
-double positive_or(const config::ParameterSet& p, std::string_view name, double fallback) {
-  if (!p.has(name)) return fallback;
-  const double value = p.required_positive(name);
-  if (value > kMaxValue) (void)p.required_in_range<double>(name, 0.0, kMaxValue);  // throws
-  return value;
+std::string at_least(double value, const char* bound_name, double bound, const char* why) {
+  if (value >= bound) return "";
+  return "must be >= " + std::string(bound_name) + " (" + config::shown_number(bound) + why +
+         "), got " + config::shown_number(value);
 }
 
-// The tracker's own rules (tracking::check_tracker_settings) name the field that breaks them;
-// report the error at that parameter's line, or, when it kept its default, at the parameter set
-// that conflicts with it (the defaults are consistent, so one of these is set).
-[[noreturn]] void fail_tracker_rule(const config::ParameterSet& p, const std::string& problem) {
-  constexpr const char* kNames[] = {"shorter_horizons_s",
-                                    "stop_horizon_s",
-                                    "horizon_s",
-                                    "control_period_s",
-                                    "replan_distance_m",
-                                    "k0",
-                                    "k1"};
-  for (const char* name : kNames) {
-    if (problem.find(std::string(": ") + name) != std::string::npos && p.has(name)) {
-      p.fail(*p.find(name), problem);
-    }
-  }
-  for (const char* name : kNames) {
-    if (p.has(name)) p.fail(*p.find(name), problem);
-  }
-  throw config::ConfigError({p.origin(), 0, 0}, "", problem);
+// Unset, the requested pose deadline is twice the pose period read before it.
+Table::Entry pose_deadline() {
+  Table::Entry entry = Table::number("pose_deadline_s", &S::pose_deadline_s, kPositive, "s",
+                                     "requested deadline on /vtt/pose, >= pose_period_s");
+  entry.shown = [](const S&) { return "2 x pose_period_s; in " + kPositive.text(); };
+  entry.read = [read = entry.read](const config::ParameterSet& p, S& s) {
+    s.pose_deadline_s = 2.0 * s.pose_period_s;
+    if (p.has("pose_deadline_s")) read(p, s);
+  };
+  entry.always = true;
+  return entry;
 }
 
-void read_tracker(const config::ParameterSet& p, tracking::TrackerSettings& t) {
-  t.control_period_s = positive_or(p, "control_period_s", t.control_period_s);
-  t.horizon_s = positive_or(p, "horizon_s", t.horizon_s);
-  if (p.has("shorter_horizons_s")) {
-    t.shorter_horizons_s = p.required<std::vector<double>>("shorter_horizons_s");
-  }
-  t.stop_horizon_s = positive_or(p, "stop_horizon_s", t.stop_horizon_s);
-  t.feedback.k0 = p.optional<double>("k0", t.feedback.k0);
-  t.feedback.k1 = p.optional<double>("k1", t.feedback.k1);
-  for (const char* gain : {"k0", "k1"}) {
-    const double value = gain[1] == '0' ? t.feedback.k0 : t.feedback.k1;
-    if (p.has(gain) && !(value > 0.0)) {
-      p.fail(*p.find(gain), "must be > 0 (s^2 + k1 s + k0 is Hurwitz iff k0 > 0 and k1 > 0), got " +
-                                std::to_string(value));
-    }
-  }
-  t.reference.lookahead_distance_m =
-      positive_or(p, "lookahead_distance_m", t.reference.lookahead_distance_m);
-  if (p.has("max_lookahead_boxes")) {
-    t.reference.max_lookahead_boxes = static_cast<std::size_t>(
-        p.required_in_range<std::int64_t>("max_lookahead_boxes", 1, 1'000'000));
-  }
-  t.reference.max_reference_speed =
-      positive_or(p, "max_reference_speed", t.reference.max_reference_speed);
-  t.replan_distance_m = positive_or(p, "replan_distance_m", t.replan_distance_m);
-  t.validator.integrator.fixed_step =
-      positive_or(p, "integration_step_s", t.validator.integrator.fixed_step);
-  // The integrator's own limits (IntegratorSettings): checked here, at the line, rather than
-  // when the first command is validated.
-  if (p.has("taylor_order")) {
-    t.validator.integrator.taylor_order = p.required_in_range<int>("taylor_order", 1, 40);
-  }
-  if (p.has("tm_order")) {
-    t.validator.integrator.tm_order = p.required_in_range<int>("tm_order", 1, 8);
-  }
-  if (p.has("containment")) {
-    const std::string c = p.required<std::string>("containment");
-    if (c == "pose") {
-      t.validator.cover.dims = tracking::CoverDims::kPose;
-    } else if (c == "position") {
-      t.validator.cover.dims = tracking::CoverDims::kPosition;
-    } else {
-      p.fail(*p.find("containment"), "expected pose or position, got \"" + c + "\"");
-    }
-  }
-  // The process cannot know whether the plant refused a command (late arrival): always.
-  t.uncertain_prefix = true;
-  // After a restart the plant may still run the earlier instance's last command.
-  t.unknown_command_s =
-      p.has("restart_unknown_command_s")
-          ? p.required_in_range<double>("restart_unknown_command_s", 0.0, kMaxValue)
-          : 1.0;
+// What the core tracker requires of the settings (tracking::check_tracker_settings) beyond the
+// ranges of the table, each stated on the parameters it relates.
+std::vector<Table::Rule> rules() {
+  return {
+      {{"pose_deadline_s", "pose_period_s"},
+       [](const S& s) {
+         return at_least(s.pose_deadline_s, "pose_period_s", s.pose_period_s,
+                         ": a shorter deadline is missed on every pose");
+       }},
+      // One command per pose: the deadline offered on /vtt/cmd (the control period) is missed
+      // on every pose when it is shorter than the pose period (the plant checks its side).
+      {{"control_period_s", "pose_period_s"},
+       [](const S& s) {
+         return at_least(s.tracker.control_period_s, "pose_period_s", s.pose_period_s,
+                         ": one command comes per pose");
+       }},
+      {{"horizon_s", "control_period_s"},
+       [](const S& s) {
+         return at_least(s.tracker.horizon_s, "control_period_s", s.tracker.control_period_s, "");
+       }},
+      {{"shorter_horizons_s", "horizon_s", "control_period_s"},
+       [](const S& s) -> std::string {
+         for (const double h : s.tracker.shorter_horizons_s) {
+           if (!(h >= s.tracker.control_period_s && h < s.tracker.horizon_s)) {
+             return "each must be in [control_period_s, horizon_s) = [" +
+                    config::shown_number(s.tracker.control_period_s) + ", " +
+                    config::shown_number(s.tracker.horizon_s) + "), got " + config::shown_number(h);
+           }
+         }
+         return "";
+       }},
+  };
+}
+
+// The process cannot know whether the plant refused a command (late arrival): an uncertain
+// prefix always; after a restart the plant may still run the earlier instance's last command.
+S defaults() {
+  S s;
+  s.tracker.uncertain_prefix = true;
+  s.tracker.unknown_command_s = 1.0;
+  return s;
+}
+
+const Table& table() {
+  static const Table kTable(
+      "/tracker",
+      {Table::path("scenario_file", &S::scenario_file, "control and disturbance bounds"),
+       Table::path("qos_file", &S::qos_file, "QoS profiles (config/qos/vtt.yaml)"),
+       Table::value("frame_id", &S::frame_id, "frame of the markers"),
+       Table::number("pose_period_s", &S::pose_period_s, kPositive, "s", "the plant's pose period"),
+       pose_deadline(),
+       Table::number("pose_timeout_s", &S::pose_timeout_s, kPositive, "s",
+                     "no pose for this long: stop commanding and say so"),
+       Table::number("min_lead_s", &S::min_lead_s, kPositive, "s",
+                     "a command never starts earlier than now + this"),
+       Table::number("status_period_s", &S::status_period_s, kPositive, "s", "/diagnostics period"),
+       Table::number("max_run_time_s", &S::max_run_time_s, config::between(0, 1e9), "s",
+                     "exit after this long (0: until SIGINT/SIGTERM)"),
+       Table::number("control_period_s", member(&S::tracker, &T::control_period_s), kPositive, "s",
+                     "a command starts this long after its pose; offered deadline"),
+       Table::number("horizon_s", member(&S::tracker, &T::horizon_s), kPositive, "s",
+                     "validity of a command; the plant brakes after it"),
+       Table::value("shorter_horizons_s", member(&S::tracker, &T::shorter_horizons_s),
+                    "fallback level 1 horizons [s]"),
+       Table::number("stop_horizon_s", member(&S::tracker, &T::stop_horizon_s), kPositive, "s",
+                     "horizon of the safe stop command"),
+       Table::number("k0", member(&S::tracker, &T::feedback, &tracking::FeedbackSettings::k0),
+                     kPositive, "", "gain of s^2 + k1 s + k0 (Hurwitz iff k0 > 0 and k1 > 0)"),
+       Table::number("k1", member(&S::tracker, &T::feedback, &tracking::FeedbackSettings::k1),
+                     kPositive, "", "gain of s^2 + k1 s + k0"),
+       Table::number(
+           "lookahead_distance_m",
+           member(&S::tracker, &T::reference, &tracking::ReferenceSettings::lookahead_distance_m),
+           kPositive, "m", "spline endpoint at least this far ahead"),
+       Table::number(
+           "max_lookahead_boxes",
+           member(&S::tracker, &T::reference, &tracking::ReferenceSettings::max_lookahead_boxes),
+           config::between(1, 1'000'000), "", "at most this many boxes ahead"),
+       Table::number(
+           "max_reference_speed",
+           member(&S::tracker, &T::reference, &tracking::ReferenceSettings::max_reference_speed),
+           kPositive, "m/s", "cap on the reference speed"),
+       Table::number("replan_distance_m", member(&S::tracker, &T::replan_distance_m), kPositive,
+                     "m", "re-plan the spline beyond this tracking error"),
+       Table::number("integration_step_s",
+                     member(&S::tracker, &T::validator, &tracking::ValidatorSettings::integrator,
+                            &IntegratorSettings::fixed_step),
+                     kPositive, "s", "validated integration step"),
+       // The integrator's own limits (IntegratorSettings): checked here, at the line, rather
+       // than when the first command is validated.
+       Table::number("taylor_order",
+                     member(&S::tracker, &T::validator, &tracking::ValidatorSettings::integrator,
+                            &IntegratorSettings::taylor_order),
+                     config::between(1, 40), "", "order of the validated integrator"),
+       Table::number("tm_order",
+                     member(&S::tracker, &T::validator, &tracking::ValidatorSettings::integrator,
+                            &IntegratorSettings::tm_order),
+                     config::between(1, 8), "", "Taylor-model order of the validated integrator"),
+       Table::choice(
+           "containment",
+           member(&S::tracker, &T::validator, &tracking::ValidatorSettings::cover,
+                  &tracking::CoverSettings::dims),
+           {{"pose", tracking::CoverDims::kPose}, {"position", tracking::CoverDims::kPosition}},
+           "(x, y, theta) or (x, y) only in the tube"),
+       Table::number("restart_unknown_command_s", member(&S::tracker, &T::unknown_command_s),
+                     config::between(0, kMaxValue), "s",
+                     "for this long after its first pose the tracker assumes that any\n"
+                     "command the plant accepts may be in force (an earlier instance's); must\n"
+                     "cover the plant's max_command_lead_s + max_command_horizon_s")},
+      rules(), defaults());
+  return kTable;
 }
 
 }  // namespace
 
-NodeSettings node_settings_from(const config::ParameterSet& p) {
-  p.expect_only({"scenario_file",
-                 "qos_file",
-                 "frame_id",
-                 "pose_period_s",
-                 "pose_deadline_s",
-                 "pose_timeout_s",
-                 "min_lead_s",
-                 "status_period_s",
-                 "max_run_time_s",
-                 "control_period_s",
-                 "horizon_s",
-                 "shorter_horizons_s",
-                 "stop_horizon_s",
-                 "k0",
-                 "k1",
-                 "lookahead_distance_m",
-                 "max_lookahead_boxes",
-                 "max_reference_speed",
-                 "replan_distance_m",
-                 "integration_step_s",
-                 "taylor_order",
-                 "tm_order",
-                 "containment",
-                 "restart_unknown_command_s"});
-  NodeSettings s;
-  s.scenario_file = path_parameter(p, "scenario_file");
-  s.qos_file = path_parameter(p, "qos_file");
-  s.frame_id = p.optional<std::string>("frame_id", s.frame_id);
-  s.pose_period_s = positive_or(p, "pose_period_s", s.pose_period_s);
-  s.pose_deadline_s = positive_or(p, "pose_deadline_s", 2.0 * s.pose_period_s);
-  if (p.has("pose_deadline_s") && s.pose_deadline_s < s.pose_period_s) {
-    p.fail(*p.find("pose_deadline_s"), "must be >= pose_period_s (" +
-                                           std::to_string(s.pose_period_s) +
-                                           ": a shorter deadline is missed on every pose), got " +
-                                           std::to_string(s.pose_deadline_s));
-  }
-  s.pose_timeout_s = positive_or(p, "pose_timeout_s", s.pose_timeout_s);
-  s.min_lead_s = positive_or(p, "min_lead_s", s.min_lead_s);
-  s.status_period_s = positive_or(p, "status_period_s", s.status_period_s);
-  s.max_run_time_s = p.has("max_run_time_s")
-                         ? p.required_in_range<double>("max_run_time_s", 0.0, 1e9)
-                         : s.max_run_time_s;
-  read_tracker(p, s.tracker);
-  try {
-    tracking::check_tracker_settings(s.tracker);
-  } catch (const std::invalid_argument& e) {
-    fail_tracker_rule(p, e.what());
-  }
-  return s;
-}
+NodeSettings node_settings_from(const config::ParameterSet& p) { return table().read(p); }
 
-std::string tracker_parameters_help() {
-  return R"(Parameters (ROS 2 parameter file, block /tracker; -p name:=value overrides):
-  scenario_file          path (required): control and disturbance bounds
-  qos_file               path (required): QoS profiles (config/qos/vtt.yaml)
-  frame_id               frame of the markers (map)
-  pose_period_s          the plant's pose period (0.02)
-  pose_deadline_s        requested deadline on /vtt/pose, >= pose_period_s (2 x pose_period_s)
-  pose_timeout_s         no pose for this long: stop commanding and say so (0.1)
-  min_lead_s             a command never starts earlier than now + this (0.002)
-  status_period_s        /diagnostics period (0.2)
-  max_run_time_s         exit after this long (0: until SIGINT/SIGTERM)
-  control_period_s       a command starts this long after its pose; offered deadline (0.02)
-  horizon_s              validity of a command; the plant brakes after it (0.1)
-  shorter_horizons_s     fallback level 1 horizons ([0.06, 0.04])
-  stop_horizon_s         horizon of the safe stop command (0.04)
-  k0, k1                 gains of s^2 + k1 s + k0 (Hurwitz: both > 0) (4, 4)
-  lookahead_distance_m   spline endpoint at least this far ahead (0.3)
-  max_lookahead_boxes    at most this many boxes ahead (12)
-  max_reference_speed    cap on the reference speed [m/s] (0.6)
-  replan_distance_m      re-plan the spline beyond this tracking error (0.06)
-  integration_step_s     validated integration step (0.02)
-  taylor_order, tm_order orders of the validated integrator (5, 2)
-  containment            pose (x, y, theta in the tube) or position (x, y only) (pose)
-  restart_unknown_command_s  for this long after its first pose the tracker assumes that any
-                         command the plant accepts may be in force (an earlier instance's); must
-                         cover the plant's max_command_lead_s + max_command_horizon_s (1.0)
-Relative paths in a parameter file are relative to that file's folder.
-)";
-}
+std::string tracker_parameters_help() { return table().help(); }
 
 }  // namespace vtt::tracker_node

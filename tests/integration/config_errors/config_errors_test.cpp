@@ -215,6 +215,12 @@ TEST_F(ConfigErrors, EveryNodeRejectsABadParameterFileAtItsLine) {
   cases.push_back({"tracker", "gain", "    k1: -4.0", 5, "k1"});
   cases.push_back(
       {"tracker", "lookahead", "    max_lookahead_boxes: -12", 5, "max_lookahead_boxes"});
+  // The shared timing, each node's side: deadlines not shorter than the pose period.
+  cases.push_back({"tracker", "pose_deadline", "    pose_deadline_s: 0.01", 5, "pose_deadline_s"});
+  cases.push_back(
+      {"tracker", "control_period", "    control_period_s: 0.01", 5, "control_period_s"});
+  cases.push_back(
+      {"plant", "command_deadline", "    command_deadline_s: 0.01", 5, "command_deadline_s"});
   cases.push_back({"plant", "switch_period", "    disturbance_switch_period_s: 1e-300", 5,
                    "disturbance_switch_period_s"});
   cases.push_back(

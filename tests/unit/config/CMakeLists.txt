@@ -6,7 +6,7 @@ vtt_add_test(vtt_config_node_test
   TIMEOUT 60)
 
 vtt_add_test(vtt_config_parameter_test
-  SOURCES parameter_file_test.cpp
+  SOURCES parameter_file_test.cpp parameter_table_test.cpp
   LIBS vtt::config
   LABELS unit
   TIMEOUT 60)
