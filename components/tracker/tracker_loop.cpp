@@ -93,7 +93,7 @@ void TrackerLoop::restart_after_arrival(TickOutput& out) {
   tracker_.emplace(settings_.tracker, Tube(tracker_->tube()), goal_);
   located_ = false;
   out.log.push_back(
-      "a pose outside the goal after the arrival (a new plant or a new start): "
+      "a pose clear of the goal after the arrival (a new plant or a new start): "
       "tracking the tube again");
 }
 
