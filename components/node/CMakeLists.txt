@@ -7,4 +7,4 @@ vtt_add_library(node_runtime
     node_command_line.cpp
     node_main.cpp
     wire_time.cpp
-  PUBLIC_LIBS vtt::dds_transport vtt::config vtt::messages)
+  PUBLIC_LIBS vtt::scenario vtt::dds_transport vtt::config vtt::messages)

@@ -2,6 +2,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <iostream>
+#include <optional>
 
 #include "config/run_main.hpp"
 
@@ -24,6 +26,19 @@ const std::atomic<bool>& stop_flag_on_signals() {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   return g_stop;
+}
+
+int run_node(int argc, char** argv, const NodeProgram& node,
+             const std::function<int(const NodeCommandLine&)>& body) {
+  return run_node_main(node.program, [&] {
+    const std::optional<NodeCommandLine> command_line =
+        read_node_command_line(argc, argv, node.name, node.options);
+    if (!command_line) {
+      std::cout << node.usage << '\n' << node.parameters_help();
+      return 0;
+    }
+    return body(*command_line);
+  });
 }
 
 }  // namespace vtt::node

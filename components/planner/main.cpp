@@ -45,33 +45,32 @@ timeout, none found within the budget; invalid start or goal; start in collision
 arguments or configuration (file:line: problem).
 )";
 
-int run(int argc, char** argv) {
-  const std::optional<vtt::node::NodeCommandLine> command_line =
-      vtt::node::read_node_command_line(argc, argv, "planner",
-                                        {{"--scenario", "scenario_file"},
-                                         {"--save-tube", "save_tube"},
-                                         {"--dry-run", "dry_run", /*flag=*/true}});
-  if (!command_line) {
-    std::cout << kUsage << '\n' << vtt::planner_node::planner_parameters_help();
-    return 0;
-  }
+int run(const vtt::node::NodeCommandLine& command_line) {
   const vtt::planner_node::PlannerSettings settings =
-      vtt::planner_node::planner_settings_from(command_line->parameters);
+      vtt::planner_node::planner_settings_from(command_line.parameters);
   const vtt::Scenario scenario = vtt::scenario::load_scenario(settings.scenario_file);
   const std::atomic<bool>& stop = vtt::node::stop_flag_on_signals();
   std::unique_ptr<vtt::planner_node::DdsPlanPublisher> publisher;
   if (!settings.dry_run) {
     publisher = std::make_unique<vtt::planner_node::DdsPlanPublisher>(
-        command_line->participant, command_line->identity,
+        command_line.participant, command_line.identity,
         vtt::dds::load_qos_profiles(settings.qos_file));
   }
   vtt::planner_node::PlannerNode node(
-      settings, scenario, command_line->identity.fully_qualified_name(), publisher.get());
+      settings, scenario, command_line.identity.fully_qualified_name(), publisher.get());
   return node.run(stop, std::cout, std::cerr);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vtt::node::run_node_main("vtt_planner", [&] { return run(argc, argv); });
+  return vtt::node::run_node(argc, argv,
+                             {"vtt_planner",
+                              "planner",
+                              kUsage,
+                              vtt::planner_node::planner_parameters_help,
+                              {{"--scenario", "scenario_file"},
+                               {"--save-tube", "save_tube"},
+                               {"--dry-run", "dry_run", /*flag=*/true}}},
+                             run);
 }

@@ -1,12 +1,6 @@
 // vtt_plant: the simulated Dubins car as a ROS 2 style node over raw DDS (see --help).
-#include <atomic>
-#include <iostream>
-#include <optional>
-
-#include "node/node_command_line.hpp"
 #include "node/node_main.hpp"
 #include "plant/plant_node.hpp"
-#include "scenario/scenario_loader.hpp"
 
 namespace {
 
@@ -38,24 +32,10 @@ Exit status: 0 goal reached (or shutdown requested by SIGINT/SIGTERM), 1 goal no
 max_run_time_s or a run-time failure, 2 bad arguments or configuration (file:line: problem).
 )";
 
-int run(int argc, char** argv) {
-  const std::optional<vtt::node::NodeCommandLine> command_line =
-      vtt::node::read_node_command_line(argc, argv, "plant", {{"--scenario", "scenario_file"}});
-  if (!command_line) {
-    std::cout << kUsage << '\n' << vtt::plant_node::plant_parameters_help();
-    return 0;
-  }
-  const vtt::plant_node::PlantSettings settings =
-      vtt::plant_node::plant_settings_from(command_line->parameters);
-  const vtt::Scenario scenario = vtt::scenario::load_scenario(settings.scenario_file);
-  const std::atomic<bool>& stop = vtt::node::stop_flag_on_signals();
-  vtt::plant_node::PlantNode node(command_line->participant, command_line->identity, settings,
-                                  scenario);
-  return node.run(stop, std::cout, std::cerr);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vtt::node::run_node_main("vtt_plant", [&] { return run(argc, argv); });
+  return vtt::node::run_node<vtt::plant_node::PlantNode>(
+      argc, argv, {"vtt_plant", "plant", kUsage, vtt::plant_node::plant_parameters_help},
+      vtt::plant_node::plant_settings_from);
 }

@@ -1,11 +1,5 @@
 // vtt_tracker: the validated tracker as a ROS 2 style node over raw DDS (see --help).
-#include <atomic>
-#include <iostream>
-#include <optional>
-
-#include "node/node_command_line.hpp"
 #include "node/node_main.hpp"
-#include "scenario/scenario_loader.hpp"
 #include "tracker/tracker_node.hpp"
 
 namespace {
@@ -43,24 +37,10 @@ Exit status: 0 shutdown requested (or the goal reached by max_run_time_s), 1 goa
 max_run_time_s or a run-time failure, 2 bad arguments or configuration (file:line: problem).
 )";
 
-int run(int argc, char** argv) {
-  const std::optional<vtt::node::NodeCommandLine> command_line =
-      vtt::node::read_node_command_line(argc, argv, "tracker", {{"--scenario", "scenario_file"}});
-  if (!command_line) {
-    std::cout << kUsage << '\n' << vtt::tracker_node::tracker_parameters_help();
-    return 0;
-  }
-  const vtt::tracker_node::NodeSettings settings =
-      vtt::tracker_node::node_settings_from(command_line->parameters);
-  const vtt::Scenario scenario = vtt::scenario::load_scenario(settings.scenario_file);
-  const std::atomic<bool>& stop = vtt::node::stop_flag_on_signals();
-  vtt::tracker_node::TrackerNode node(command_line->participant, command_line->identity, settings,
-                                      scenario);
-  return node.run(stop, std::cout, std::cerr);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  return vtt::node::run_node_main("vtt_tracker", [&] { return run(argc, argv); });
+  return vtt::node::run_node<vtt::tracker_node::TrackerNode>(
+      argc, argv, {"vtt_tracker", "tracker", kUsage, vtt::tracker_node::tracker_parameters_help},
+      vtt::tracker_node::node_settings_from);
 }
