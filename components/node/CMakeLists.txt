@@ -6,5 +6,6 @@ vtt_add_library(node_runtime
   SOURCES
     node_command_line.cpp
     node_main.cpp
+    tube_message.cpp
     wire_time.cpp
   PUBLIC_LIBS vtt::scenario vtt::dds_transport vtt::config vtt::messages)

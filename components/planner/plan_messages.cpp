@@ -1,6 +1,5 @@
 #include "planner/plan_messages.hpp"
 
-#include <chrono>
 #include <cstdio>
 
 #include "node/planner_interface.hpp"
@@ -8,12 +7,6 @@
 namespace vtt::planner_node {
 
 namespace {
-
-msg::Interval wire(const Interval& i) { return {i.lower(), i.upper()}; }
-
-msg::StateBox wire_state(const StateBox& b) { return {wire(b(0)), wire(b(1)), wire(b(2))}; }
-
-msg::PlanarBox wire_planar(const PlanarBox& b) { return {wire(b(0)), wire(b(1))}; }
 
 msg::Marker base_marker(const std::string& ns, std::int32_t id, std::int32_t type, msg::Time stamp,
                         const std::string& frame_id) {
@@ -63,33 +56,6 @@ std::string text(double v) {
 }
 
 }  // namespace
-
-msg::Time now_time() {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
-  return {static_cast<std::int32_t>(ns / 1'000'000'000),
-          static_cast<std::uint32_t>(ns % 1'000'000'000)};
-}
-
-msg::Tube tube_message(const Scenario& s, const Tube& tube, msg::Time stamp,
-                       const std::string& frame_id) {
-  msg::Tube m;
-  m.header.stamp = stamp;
-  m.header.frame_id = frame_id;
-  m.plan_id = tube.plan_id;
-  m.workspace = wire_planar(s.workspace);
-  for (const PlanarBox& o : s.obstacles) m.obstacles.push_back(wire_planar(o));
-  m.initial = wire_state(s.initial);
-  m.goal = wire_state(s.goal);
-  m.boxes.reserve(tube.boxes.size());
-  for (const TubeBox& b : tube.boxes) {
-    m.boxes.push_back({wire(b.time),
-                       wire_state(b.state),
-                       {wire(b.flat(0)), wire(b.flat(1)), wire(b.flat(2)), wire(b.flat(3))}});
-  }
-  return m;
-}
 
 msg::MarkerArray scene_markers(const Scenario& s, const Tube& tube, msg::Time stamp,
                                const std::string& frame_id) {

@@ -11,14 +11,6 @@
 
 namespace vtt::planner_node {
 
-/// The system clock as a builtin_interfaces/Time (ROS time on the wire).
-msg::Time now_time();
-
-/// The tube message: scenario geometry, and every tube box with its time interval (seconds since
-/// `stamp`), state box and flat-output box, bounds copied exactly.
-msg::Tube tube_message(const Scenario& scenario, const Tube& tube, msg::Time stamp,
-                       const std::string& frame_id);
-
 /// rviz scene: DELETEALL first, then workspace outline, obstacles (red cubes), goal (blue,
 /// translucent), initial box (grey outline) and, if `tube` has boxes, their outlines (black line
 /// list) and centres (green spheres). Marker z = 0, boxes drawn as their (x, y) projection.

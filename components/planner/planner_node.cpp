@@ -7,6 +7,8 @@
 
 #include "core/planning/box_rrt.hpp"
 #include "core/planning/tube_check.hpp"
+#include "node/tube_message.hpp"
+#include "node/wire_time.hpp"
 #include "planner/plan_messages.hpp"
 #include "scenario/tube_file.hpp"
 
@@ -28,7 +30,7 @@ void PlannerNode::publish_status(const std::string& state,
   if (publisher_ == nullptr) return;
   publisher_->publish_status(status_message(node_name_, state, progress, result_.tube.boxes.size(),
                                             result_.tube.plan_id, plan_ms_, result_.message,
-                                            now_time()));
+                                            node::time_from_ns(node::wall_clock_ns())));
 }
 
 bool PlannerNode::check(std::ostream& err) {
@@ -49,7 +51,7 @@ void PlannerNode::report_failure(std::ostream& err) {
 }
 
 const planning::PlanResult& PlannerNode::plan(std::ostream& out, std::ostream& err) {
-  const msg::Time start_stamp = now_time();
+  const msg::Time start_stamp = node::time_from_ns(node::wall_clock_ns());
   if (publisher_ != nullptr) {
     publisher_->publish_markers(scene_markers(scenario_, Tube{}, start_stamp, settings_.frame_id));
   }
@@ -70,7 +72,7 @@ const planning::PlanResult& PlannerNode::plan(std::ostream& out, std::ostream& e
     report_failure(err);
     return result_;
   }
-  const msg::Time stamp = now_time();
+  const msg::Time stamp = node::time_from_ns(node::wall_clock_ns());
   result_.tube.plan_id = (static_cast<std::uint64_t>(stamp.sec) << 32) | stamp.nanosec;
   out << "planner: solved in " << plan_ms_ << " ms: " << result_.tube.boxes.size() << " boxes over "
       << result_.tube.boxes.back().time.upper() << " s, " << result_.edges.size()
@@ -80,7 +82,8 @@ const planning::PlanResult& PlannerNode::plan(std::ostream& out, std::ostream& e
     out << "planner: tube written to " << settings_.save_tube << '\n';
   }
   if (publisher_ != nullptr) {
-    publisher_->publish_tube(tube_message(scenario_, result_.tube, stamp, settings_.frame_id));
+    publisher_->publish_tube(
+        node::tube_message(scenario_, result_.tube, stamp, settings_.frame_id));
     publisher_->publish_markers(scene_markers(scenario_, result_.tube, stamp, settings_.frame_id));
     publish_status("solved", result_.progress);
   }

@@ -19,7 +19,7 @@ if(VTT_BUILD_BENCHMARKS)
     LIBS vtt::closed_loop vtt::scenario vtt::tracker_node)
   target_compile_definitions(vtt_bench_tracker PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # pose-to-command latency of the running system (issue 7): the real vtt_tracker process
-  vtt_add_executable(vtt_bench_latency SOURCES latency_bench.cpp latency_ddsperf.cpp latency_echo.cpp latency_options.cpp latency_plant_peer.cpp latency_process.cpp latency_stall_probe.cpp LIBS vtt::dds vtt::plant vtt::closed_loop vtt::planner_node vtt::scenario)
+  vtt_add_executable(vtt_bench_latency SOURCES latency_bench.cpp latency_ddsperf.cpp latency_echo.cpp latency_options.cpp latency_plant_peer.cpp latency_process.cpp latency_stall_probe.cpp LIBS vtt::node_runtime vtt::dds vtt::plant vtt::closed_loop vtt::scenario)
   target_compile_definitions(vtt_bench_latency PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VTT_TRACKER_EXE="$<TARGET_FILE:vtt_tracker>")
   add_dependencies(vtt_bench_latency vtt_tracker)
 endif()

@@ -7,8 +7,8 @@
 #include <numbers>
 
 #include "core/plant/polyline_tube.hpp"
+#include "node/tube_message.hpp"
 #include "node/wire_time.hpp"
-#include "planner/plan_messages.hpp"
 
 namespace vtt::plant_node::testing {
 
@@ -37,7 +37,7 @@ inline msg::Tube corridor_message(const Tube& tube, std::int64_t stamp_ns) {
   constexpr double kHalfPi = std::numbers::pi / 2;
   scenario.initial =
       StateBox(Interval(0.9, 1.1), Interval(0.9, 1.1), Interval(kHalfPi - 0.05, kHalfPi + 0.05));
-  return planner_node::tube_message(scenario, tube, node::time_from_ns(stamp_ns), "map");
+  return node::tube_message(scenario, tube, node::time_from_ns(stamp_ns), "map");
 }
 
 }  // namespace vtt::plant_node::testing

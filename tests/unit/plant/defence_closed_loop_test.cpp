@@ -16,7 +16,7 @@
 #include "../core/tracking/reference_setup.hpp"
 #include "command_helpers.hpp"
 #include "core/plant/closed_loop.hpp"
-#include "planner/plan_messages.hpp"
+#include "node/tube_message.hpp"
 #include "plant/plant_controller.hpp"
 #include "plant/plant_settings.hpp"
 #include "tracker/tracker_messages.hpp"
@@ -49,8 +49,7 @@ TEST(PlantDefenceClosedLoop, AcceptsEveryCommandOfTheTrackerOnTheReferenceTube) 
   ControllerSettings cs = controller_settings(ref.scenario, ps);  // seed 1, start drawn
   PlantController plant(cs, kEpoch);
   plant.measure();
-  plant.on_tube(planner_node::tube_message(ref.scenario, tube, node::time_from_ns(kEpoch), "map"),
-                kEpoch);
+  plant.on_tube(node::tube_message(ref.scenario, tube, node::time_from_ns(kEpoch), "map"), kEpoch);
   ASSERT_TRUE(plant.tube_check().has_tube()) << plant.take_events().back().text;
   tracking::TrackerSettings ts;
   tracking::apply_scenario(ref.scenario, ts);

@@ -14,7 +14,7 @@
 
 #include "command_helpers.hpp"
 #include "corridor_tube.hpp"
-#include "planner/plan_messages.hpp"
+#include "node/tube_message.hpp"
 #include "plant/command_gate.hpp"
 #include "tracker/tracker_messages.hpp"
 
