@@ -14,6 +14,7 @@
     # deadline the tracker offers (its control period, else DDS does not match them); 4 control
     # periods: three late or lost commands in a row are tolerated (the command in force is
     # validated up to its horizon, 5 periods), a silent tracker stops the robot before that.
+    # Checked at start-up: not shorter than pose_period_s (one command comes per pose).
     command_deadline_s: 0.08
     max_command_horizon_s: 0.5
     max_command_lead_s: 0.5

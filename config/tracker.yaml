@@ -19,7 +19,10 @@
     # Control: one command per pose, starting one control period after it (the current command
     # keeps running while the next is computed and sent); valid for horizon_s, then the plant
     # brakes, so a command validated up to its horizon end keeps the robot in the tube forever.
-    control_period_s: 0.02     # also the deadline offered on /vtt/cmd
+    # Also the deadline offered on /vtt/cmd: one command per pose, so not shorter than the pose
+    # period (checked at start-up, as pose_deadline_s >= pose_period_s; the plant checks its
+    # command_deadline_s >= its pose_period_s).
+    control_period_s: 0.02
     horizon_s: 0.1
     shorter_horizons_s: [0.06, 0.04]   # fallback level 1
     stop_horizon_s: 0.04               # fallback level 3: the validated stop

@@ -15,6 +15,7 @@ vtt_add_library(core
     # model/
     model/model.cpp
     model/dubins_car.cpp
+    model/actuation_disturbance.cpp
   PUBLIC_LIBS Eigen3::Eigen)
 # tracking/ and plant/: own libraries vtt::tracking and vtt::plant on top of vtt::core
 add_subdirectory(tracking)

@@ -21,7 +21,7 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kBrakeNs = 1;
 
 /// What the simulated car applies: the declared bounds times applied_disturbance_scale.
-plant::DisturbanceBounds applied_bounds(const ControllerSettings& s) {
+ActuationDisturbance applied_bounds(const ControllerSettings& s) {
   const double k = s.applied_disturbance_scale;
   if (!(k >= 0.0) || !std::isfinite(k)) {
     std::ostringstream os;
@@ -55,7 +55,7 @@ PlantController::PlantController(const ControllerSettings& settings, std::int64_
         "PlantController: adversarial disturbance needs an adversary before the first tube; "
         "use worst_case");
   }
-  const plant::DisturbanceBounds& applied = plant_.disturbance().bounds();
+  const ActuationDisturbance& applied = plant_.disturbance().bounds();
   if (applied.dv > settings.disturbance.dv || applied.du > settings.disturbance.du) {
     std::ostringstream os;
     os << "simulating beyond the declared bounds: the car applies |d| <= " << applied.dv

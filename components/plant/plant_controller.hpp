@@ -32,7 +32,7 @@ struct ControllerSettings {
   GateLimits gate;
   /// The declared bounds (the scenario's: what the proof assumes; the plant's own re-check
   /// declares the same in gate.tube.validator).
-  plant::DisturbanceBounds disturbance;
+  ActuationDisturbance disturbance;
   /// The simulated car applies the declared bounds times this (>= 0): above 1 it simulates
   /// beyond the declared bounds (negative tests), which the constructor reports as a warning.
   double applied_disturbance_scale = 1.0;

@@ -121,12 +121,11 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   c.gate.controls = scenario.controls;
   c.gate.max_horizon_ns = node::seconds_to_ns(settings.max_command_horizon_s);
   c.gate.max_lead_ns = node::seconds_to_ns(settings.max_command_lead_s);
-  c.disturbance = {scenario.disturbance.dv, scenario.disturbance.du};
+  c.disturbance = scenario.disturbance;
   c.applied_disturbance_scale = settings.applied_disturbance_scale;
   // The plant's own check of every command uses the DECLARED bounds (what the tracker's proof
   // assumes), not what the simulation applies.
-  c.gate.tube.validator.speed_disturbance = scenario.disturbance.dv;
-  c.gate.tube.validator.turn_disturbance = scenario.disturbance.du;
+  c.gate.tube.validator.disturbance = scenario.disturbance;
   c.gate.tube.validator.cover.dims = settings.containment;
   c.gate.tube.behind_boxes = settings.tube_check_behind_boxes;
   c.gate.tube.ahead_boxes = settings.tube_check_ahead_boxes;

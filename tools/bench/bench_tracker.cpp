@@ -121,7 +121,7 @@ Timing run(const vtt::Scenario& sc, const vtt::Tube& tube, const vtt::tracking::
   for (int i = 0; i < runs; ++i) {
     vtt::plant::ClosedLoopSettings cs;
     cs.mode = vtt::plant::DisturbanceMode::kWorstCase;  // the plant's default, corner sensor
-    cs.disturbance = {sc.disturbance.dv, sc.disturbance.du};
+    cs.disturbance = sc.disturbance;
     cs.sensor = {sc.sensor.x, sc.sensor.y, sc.sensor.theta};
     cs.seed = 7 + static_cast<std::uint64_t>(i);
     cs.time_cycles = true;

@@ -28,13 +28,7 @@ StateBox enclose_dubins_flow(const Eigen::Vector3d& x0, Control c, double t) {
 
 DubinsInclusionPropagator::DubinsInclusionPropagator(ActuationDisturbance disturbance)
     : disturbance_(disturbance) {
-  if (!(disturbance.dv >= 0) || !(disturbance.du >= 0) || !std::isfinite(disturbance.dv) ||
-      !std::isfinite(disturbance.du)) {
-    throw std::invalid_argument(
-        "DubinsInclusionPropagator: disturbance bounds must be finite and "
-        ">= 0, got dv=" +
-        std::to_string(disturbance.dv) + " du=" + std::to_string(disturbance.du));
-  }
+  disturbance.check("DubinsInclusionPropagator");
 }
 
 Interval DubinsInclusionPropagator::applied_speed(Control c) const {

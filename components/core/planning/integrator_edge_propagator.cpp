@@ -32,9 +32,7 @@ IntegratorEdgePropagator::IntegratorEdgePropagator(ActuationDisturbance disturba
       integrator_(std::make_unique<ValidatedIntegrator>(
           DubinsCar(), settings_for(step_s, taylor_order, tm_order))),
       result_(std::make_unique<IntegrationResult>()) {
-  if (!(disturbance.dv >= 0) || !(disturbance.du >= 0)) {
-    throw std::invalid_argument("IntegratorEdgePropagator: disturbance bounds must be >= 0");
-  }
+  disturbance.check("IntegratorEdgePropagator");
 }
 
 Interval IntegratorEdgePropagator::applied_speed(Control c) const {

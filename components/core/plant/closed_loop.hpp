@@ -24,7 +24,7 @@ struct ClosedLoopSettings {
   SensorBounds sensor;
   /// The truth exactly on a corner of every pose box by default (the worst case; issue 13).
   SensorMode sensor_mode = SensorMode::kCorner;
-  DisturbanceBounds disturbance;
+  ActuationDisturbance disturbance;
   /// At the bounds, switching at random times, pushing away from the tube box centre.
   DisturbanceMode mode = DisturbanceMode::kWorstCase;
   double switch_period_s = 0.005;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "core/model/dubins_car.hpp"
@@ -39,19 +40,17 @@ std::optional<DisturbanceMode> disturbance_mode_named(std::string_view name) {
   return std::nullopt;
 }
 
-DisturbanceSource::DisturbanceSource(DisturbanceBounds bounds, DisturbanceMode mode,
+DisturbanceSource::DisturbanceSource(ActuationDisturbance bounds, DisturbanceMode mode,
                                      std::uint64_t seed, double switch_period_s)
     : bounds_(bounds),
       mode_(mode),
       switch_period_(switch_period_s),
       hold_(switch_period_s),
       engine_(seed) {
-  if (!(bounds.dv >= 0.0) || !(bounds.du >= 0.0) || !std::isfinite(bounds.dv) ||
-      !std::isfinite(bounds.du) || !(switch_period_s > 0.0) || !std::isfinite(switch_period_s)) {
-    std::ostringstream os;
-    os << "DisturbanceSource: need finite dv >= 0, du >= 0, switch period > 0; got dv " << bounds.dv
-       << " du " << bounds.du << " period " << switch_period_s;
-    throw std::invalid_argument(os.str());
+  bounds.check("DisturbanceSource");
+  if (!(switch_period_s > 0.0) || !std::isfinite(switch_period_s)) {
+    throw std::invalid_argument("DisturbanceSource: need a finite switch period > 0, got " +
+                                std::to_string(switch_period_s));
   }
 }
 

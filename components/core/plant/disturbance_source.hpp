@@ -10,15 +10,10 @@
 #include <string_view>
 #include <vector>
 
+#include "core/model/actuation_disturbance.hpp"
 #include "core/tube/tube.hpp"
 
 namespace vtt::plant {
-
-/// Bounds |d| <= dv (relative, on the speed) and |e| <= du [rad/s] (absolute, on the turn rate).
-struct DisturbanceBounds {
-  double dv = 0.02;
-  double du = 0.02;
-};
 
 /// How (d, e) is chosen at each switch.
 enum class DisturbanceMode {
@@ -50,9 +45,9 @@ class DisturbanceSource {
   /// set.
   using Adversary = std::function<double(const Eigen::Vector3d& state)>;
 
-  /// bounds >= 0 (they may exceed the tracker's declared bounds: negative tests do that);
-  /// switch_period_s > 0. Throws std::invalid_argument on bad values.
-  DisturbanceSource(DisturbanceBounds bounds, DisturbanceMode mode, std::uint64_t seed,
+  /// bounds checked (ActuationDisturbance::check; they may exceed the tracker's declared bounds:
+  /// negative tests do that); switch_period_s > 0. Throws std::invalid_argument on bad values.
+  DisturbanceSource(ActuationDisturbance bounds, DisturbanceMode mode, std::uint64_t seed,
                     double switch_period_s = 0.005);
 
   void set_adversary(Adversary adversary) { adversary_ = std::move(adversary); }
@@ -68,7 +63,7 @@ class DisturbanceSource {
   double switch_period() const noexcept { return hold_; }
   /// The configured switch period [s].
   double nominal_switch_period() const noexcept { return switch_period_; }
-  const DisturbanceBounds& bounds() const noexcept { return bounds_; }
+  const ActuationDisturbance& bounds() const noexcept { return bounds_; }
   DisturbanceMode mode() const noexcept { return mode_; }
 
  private:
@@ -80,7 +75,7 @@ class DisturbanceSource {
   Disturbance best_corner(const Eigen::Vector3d& state, double v_cmd, double u_cmd,
                           bool random_ties);
 
-  DisturbanceBounds bounds_;
+  ActuationDisturbance bounds_;
   DisturbanceMode mode_;
   double switch_period_;
   double hold_;

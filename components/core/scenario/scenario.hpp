@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/actuation_disturbance.hpp"
 #include "core/planning/box_rrt_params.hpp"
 #include "core/tube/tube.hpp"
 
@@ -14,13 +15,6 @@ namespace vtt {
 struct ControlBounds {
   double v_min = 0.2, v_max = 1.0;
   double u_min = -1.0, u_max = 1.0;
-};
-
-/// Bounded actuation disturbance: applied v = v_cmd (1 + d) with |d| <= dv (relative, no unit);
-/// applied u = u_cmd + e with |e| <= du [rad/s]. d and e may vary in time within their bounds.
-struct ActuationDisturbance {
-  double dv = 0.02;
-  double du = 0.02;
 };
 
 /// Half-widths of a box around a nominal pose: x [m], y [m], theta [rad].

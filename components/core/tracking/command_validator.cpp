@@ -10,13 +10,7 @@ namespace vtt::tracking {
 namespace {
 
 const ValidatorSettings& checked(const ValidatorSettings& s) {
-  if (!(s.speed_disturbance >= 0.0) || !(s.turn_disturbance >= 0.0) ||
-      !std::isfinite(s.speed_disturbance) || !std::isfinite(s.turn_disturbance)) {
-    std::ostringstream os;
-    os << "validator: disturbance bounds must be finite and >= 0, got speed " << s.speed_disturbance
-       << " turn " << s.turn_disturbance;
-    throw std::invalid_argument(os.str());
-  }
+  s.disturbance.check("validator");
   if (s.cover.max_pieces < 1) {
     throw std::invalid_argument("validator: cover.max_pieces must be >= 1, got " +
                                 std::to_string(s.cover.max_pieces));
@@ -59,8 +53,8 @@ CommandValidator::CommandValidator(const ValidatorSettings& settings)
 
 bool CommandValidator::integrate(const StateBox& start, const Segment& segment) {
   x0_ << start(0), start(1), start(2);
-  p_ = DubinsCar::parameter_box(segment.v, segment.u, settings_.speed_disturbance,
-                                settings_.turn_disturbance);
+  p_ = DubinsCar::parameter_box(segment.v, segment.u, settings_.disturbance.dv,
+                                settings_.disturbance.du);
   integrator_.integrate(x0_, p_, 0.0, segment.duration.upper(), scratch_);
   return scratch_.ok();
 }

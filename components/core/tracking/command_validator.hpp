@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/actuation_disturbance.hpp"
 #include "core/model/dubins_car.hpp"
 #include "core/model/stop_model.hpp"
 #include "core/ode/validated_integrator.hpp"
@@ -47,8 +48,7 @@ struct Segment {
 };
 
 struct ValidatorSettings {
-  double speed_disturbance = 0.02;  ///< declared |d| bound (relative)
-  double turn_disturbance = 0.02;   ///< declared |e| bound [rad/s]
+  ActuationDisturbance disturbance;  ///< the declared bounds the proof assumes
   IntegratorSettings integrator = default_integrator_settings();
   CoverSettings cover;
 

@@ -21,8 +21,7 @@ void apply_scenario(const Scenario& scenario, TrackerSettings& settings) {
   // Any command the plant accepts (the stop, or v in [v_min, v_max]) may be an unknown one.
   settings.unknown_speed = Interval(0.0, c.v_max);
   settings.unknown_turn_rate = Interval(c.u_min, c.u_max);
-  settings.validator.speed_disturbance = scenario.disturbance.dv;
-  settings.validator.turn_disturbance = scenario.disturbance.du;
+  settings.validator.disturbance = scenario.disturbance;
 }
 
 }  // namespace vtt::tracking

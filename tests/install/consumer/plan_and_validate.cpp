@@ -44,8 +44,7 @@ int run(const std::string& scenario_file) {
   }
 
   vtt::tracking::ValidatorSettings settings;
-  settings.speed_disturbance = scenario.disturbance.dv;
-  settings.turn_disturbance = scenario.disturbance.du;
+  settings.disturbance = scenario.disturbance;
   CommandValidator validator(settings);
   const vtt::planning::PlanEdge& first = plan.edges.front();
   const double edge_s = first.step_s * first.box_count;

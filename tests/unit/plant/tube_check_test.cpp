@@ -35,8 +35,7 @@ msg::Tube corridor_message(const Tube& tube) { return testing::corridor_message(
 GateLimits gate_limits() {
   GateLimits l;
   l.controls = {0.2, 1.0, -1.0, 1.0};
-  l.tube.validator.speed_disturbance = 0.02;
-  l.tube.validator.turn_disturbance = 0.02;
+  l.tube.validator.disturbance = {0.02, 0.02};
   // The reference scenario's workspace and first obstacle, right of the corridor.
   l.tube.frame_id = "map";
   l.tube.workspace = PlanarBox(Interval(0, 10), Interval(0, 10));
@@ -50,8 +49,7 @@ tracking::TrackerSettings tracker_settings() {
   s.feedback.min_speed = 0.2;
   s.feedback.max_speed = 1.0;
   s.feedback.max_turn_rate = 1.0;
-  s.validator.speed_disturbance = 0.02;
-  s.validator.turn_disturbance = 0.02;
+  s.validator.disturbance = {0.02, 0.02};
   s.uncertain_prefix = true;
   return s;
 }

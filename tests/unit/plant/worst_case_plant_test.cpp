@@ -63,8 +63,8 @@ TEST(WorstCaseSettings, TheAppliedDisturbanceIsSeparateFromTheDeclaredOne) {
   // What the proof assumes stays the scenario's, in the plant's own re-check too.
   EXPECT_EQ(c.disturbance.dv, scenario.disturbance.dv);
   EXPECT_EQ(c.disturbance.du, scenario.disturbance.du);
-  EXPECT_EQ(c.gate.tube.validator.speed_disturbance, scenario.disturbance.dv);
-  EXPECT_EQ(c.gate.tube.validator.turn_disturbance, scenario.disturbance.du);
+  EXPECT_EQ(c.gate.tube.validator.disturbance.dv, scenario.disturbance.dv);
+  EXPECT_EQ(c.gate.tube.validator.disturbance.du, scenario.disturbance.du);
 }
 
 TEST(WorstCaseSettings, RefusesBadValuesAtTheirLine) {
@@ -88,8 +88,7 @@ TEST(WorstCaseSettings, RefusesBadValuesAtTheirLine) {
 ControllerSettings settings(plant::DisturbanceMode mode, double scale) {
   ControllerSettings s;
   s.gate.controls = {0.2, 1.0, -1.0, 1.0};
-  s.gate.tube.validator.speed_disturbance = 0.02;
-  s.gate.tube.validator.turn_disturbance = 0.02;
+  s.gate.tube.validator.disturbance = {0.02, 0.02};
   s.disturbance = {0.02, 0.02};
   s.applied_disturbance_scale = scale;
   s.disturbance_mode = mode;

@@ -16,7 +16,8 @@ namespace {
 
 DisturbanceSource worst_turn(std::uint64_t seed) {
   // Always at the bounds, switching every 5 ms: the most a turn-rate error could turn a car.
-  return DisturbanceSource(DisturbanceBounds{0.02, 0.02}, DisturbanceMode::kBangBang, seed, 0.005);
+  return DisturbanceSource(ActuationDisturbance{0.02, 0.02}, DisturbanceMode::kBangBang, seed,
+                           0.005);
 }
 
 TEST(StopModel, TheStopCommandIsExactlyZeroSpeedAndTurnRate) {

@@ -18,7 +18,7 @@
 namespace vtt::plant {
 namespace {
 
-constexpr DisturbanceBounds kBounds{0.02, 0.02};
+constexpr ActuationDisturbance kBounds{0.02, 0.02};
 constexpr double kPeriod = 0.005;
 
 /// Boxes every 0.1 m along the x axis, 0.4 m long, 0.6 m wide, heading [-0.5, 0.5]: a straight

@@ -41,8 +41,8 @@ struct Case {
 
 int escapes_for(const Case& c, std::uint64_t seed, int samples) {
   CommandValidator validator(ValidatorSettings{});
-  const double dv = validator.settings().speed_disturbance;
-  const double du = validator.settings().turn_disturbance;
+  const double dv = validator.settings().disturbance.dv;
+  const double du = validator.settings().disturbance.du;
   const std::vector<TubeBox> all = {everything()};
   StateBox start;
   start << Interval(0.98, 1.02), Interval(1.98, 2.02), Interval(0.49, 0.51);
@@ -119,7 +119,7 @@ int switching_turn_error_escapes(const ValidatorSettings& settings) {
   CommandValidator validator(settings);
   const std::vector<TubeBox> all = {everything()};
   const double v = 1.0, u = 0.1, theta0 = -0.1, horizon = 2.0;
-  const double dv = settings.speed_disturbance, du = settings.turn_disturbance;
+  const double dv = settings.disturbance.dv, du = settings.disturbance.du;
   StateBox start;
   start << Interval(-0.001, 0.001), Interval(-0.001, 0.001),
       Interval(theta0 - 0.0005, theta0 + 0.0005);
@@ -157,7 +157,7 @@ TEST(CommandValidator, SwitchingTurnErrorEscapesConstantParametersButNotTheTrack
 
 TEST(CommandValidator, RejectsBadSettings) {
   ValidatorSettings s;
-  s.speed_disturbance = -0.1;
+  s.disturbance.dv = -0.1;
   EXPECT_THROW(CommandValidator{s}, std::invalid_argument);
 }
 
