@@ -7,8 +7,8 @@
 
 #include "core/plant/polyline_tube.hpp"
 #include "latency_clock.hpp"
+#include "node/tube_message.hpp"
 #include "node/wire_time.hpp"
-#include "planner/plan_messages.hpp"
 
 namespace vtt::bench {
 
@@ -82,7 +82,7 @@ void PlantPeer::publish_tube() {
   s.initial = tube.boxes.front().state;
   s.goal = plant::goal_at_end(spec, 0.25);
   tube_.emplace(participant_.create_writer<msg::Tube>("/vtt/tube", qos_.at("tube")));
-  tube_->write(planner_node::tube_message(s, tube, node::time_from_ns(epoch_ns_), "map"));
+  tube_->write(node::tube_message(s, tube, node::time_from_ns(epoch_ns_), "map"));
 }
 
 void PlantPeer::send_pose(bool counted) {
