@@ -1,9 +1,6 @@
 #pragma once
-/// The planner's topics and the keys of its status. Robot topics are relative ROS names, resolved
-/// by the node's config::NodeIdentity as rclcpp does (namespace, then remaps; the DDS topic is
-/// "rt" + the resolved name): in the default namespace "vtt/tube" is /vtt/tube, under
-/// `-r __ns:=/robot1` /robot1/vtt/tube, so several robots share a domain. /diagnostics stays
-/// absolute (ROS convention: one aggregated topic). Names below are for the default namespace.
+/// The planner's topics and the keys of its status (names as node/topics.hpp says, shown for
+/// the default namespace).
 ///  - /vtt/tube              vtt_msgs/Tube (QoS "tube": reliable, transient local, depth 1): the
 ///                           plan, so a late or restarted tracker still gets it
 ///  - /vtt/planner/markers   visualization_msgs/MarkerArray (QoS "markers"): workspace, obstacles

@@ -1,11 +1,6 @@
 #pragma once
 /// The plant's topics and the keys of its status, shared by the plant, the demo monitor and the
-/// tests. Robot topics are relative ROS names resolved by the node's config::NodeIdentity as rclcpp
-/// does (namespace, then remaps; DDS topic "rt" + resolved name): /vtt/pose in the default
-/// namespace, /robot1/vtt/pose under `-r __ns:=/robot1`, so several robots share a domain. A remap
-/// (-r vtt/pose:=/x, or its resolved name /vtt/pose:=/x) changes a name for one process, as in ROS
-/// 2. /diagnostics stays absolute. A reader that uses these constants with a dds::Participant
-/// resolves them in that participant's namespace ("/" unless given). Names below are for "/".
+/// tests (names as node/topics.hpp says, shown for the default namespace).
 ///
 /// Time base of every stamp: ROS time = the system clock (node/wire_time.hpp).
 ///  - /vtt/pose               vtt_msgs/StateEnclosure  at the pose rate: a box that contains the

@@ -1,8 +1,6 @@
 #pragma once
-/// The tracker process's topics and status keys. Robot topics are relative ROS names resolved by
-/// the node's config::NodeIdentity (namespace, then remaps; DDS topic "rt" + resolved name), so
-/// under `-r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute. Names below
-/// are for the default namespace.
+/// The tracker process's topics and status keys (names as node/topics.hpp says, shown for the
+/// default namespace).
 /// Time base of every stamp: ROS time = the system clock (node/wire_time.hpp).
 ///  - /vtt/tube               vtt_msgs/Tube (subscribed, reliable, transient local)
 ///  - /vtt/pose               vtt_msgs/StateEnclosure (subscribed, deadline = pose period)
