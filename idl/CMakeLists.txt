@@ -24,6 +24,7 @@ set(VTT_IDL_TYPES
   diagnostic_msgs/msg/KeyValue
   diagnostic_msgs/msg/DiagnosticStatus
   diagnostic_msgs/msg/DiagnosticArray
+  rcl_interfaces/msg/Log
   rmw_dds_common/msg/Gid
   rmw_dds_common/msg/NodeEntitiesInfo
   rmw_dds_common/msg/ParticipantEntitiesInfo

@@ -1,10 +1,16 @@
 # Configuration conventions shared by every component: one YAML loader with file:line:column
-# errors, ROS 2 parameter files and ROS 2 command-line arguments (without depending on ROS 2).
+# errors, ROS 2 parameter files, ROS 2 command-line arguments and rcutils-style console logging
+# (without depending on ROS 2).
 vtt_add_library(config
   SOURCES
     config_error.cpp
     config_node.cpp
+    log_format.cpp
+    log_line_stream.cpp
+    log_severity.cpp
+    logger.cpp
     node_identity.cpp
+    node_log.cpp
     node_parameters.cpp
     parameter_file.cpp
     parameter_set.cpp

@@ -8,4 +8,4 @@ vtt_add_library(node_runtime
     node_main.cpp
     tube_message.cpp
     wire_time.cpp
-  PUBLIC_LIBS vtt::scenario vtt::dds_transport vtt::config vtt::messages)
+  PUBLIC_LIBS vtt::ros2_graph vtt::scenario vtt::dds_transport vtt::config vtt::messages)

@@ -14,8 +14,10 @@
 #include <string_view>
 #include <vector>
 
+#include "config/node_log.hpp"
 #include "core/scenario/scenario.hpp"
 #include "node/node_command_line.hpp"
+#include "ros2/graph/rosout_log.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace vtt::node {
@@ -54,7 +56,9 @@ int run_node(int argc, char** argv, const NodeProgram& node, SettingsFrom settin
     const Scenario scenario = scenario::load_scenario(settings.scenario_file);
     const std::atomic<bool>& stop = stop_flag_on_signals();
     Node running(command_line.participant, command_line.identity, settings, scenario);
-    return running.run(stop, std::cout, std::cerr);
+    config::NodeLog log(command_line.identity, command_line.ros, config::LogSeverity::kWarn);
+    const ros2::RosoutLog rosout(log.logger(), running.participant(), running.graph());
+    return running.run(stop, log.out(), log.err());
   });
 }
 

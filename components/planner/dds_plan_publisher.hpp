@@ -31,6 +31,11 @@ class DdsPlanPublisher final : public PlanPublisher {
   /// Readers matched on the tube topic (for logs).
   int tube_readers() const { return tube_.matched_count(); }
 
+  /// The node's participant and graph, for endpoints made outside the class (its /rosout writer,
+  /// ros2/graph/rosout_log.hpp).
+  dds::Participant& participant() { return participant_; }
+  ros2::NodeGraph& graph() { return graph_; }
+
  private:
   dds::Participant participant_;
   ros2::NodeGraph graph_;

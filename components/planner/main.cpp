@@ -4,10 +4,12 @@
 #include <memory>
 #include <optional>
 
+#include "config/node_log.hpp"
 #include "node/node_command_line.hpp"
 #include "node/node_main.hpp"
 #include "planner/dds_plan_publisher.hpp"
 #include "planner/planner_node.hpp"
+#include "ros2/graph/rosout_log.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace {
@@ -58,7 +60,11 @@ int run(const vtt::node::NodeCommandLine& command_line) {
   }
   vtt::planner_node::PlannerNode node(
       settings, scenario, command_line.identity.fully_qualified_name(), publisher.get());
-  return node.run(stop, std::cout, std::cerr);
+  vtt::config::NodeLog log(command_line.identity, command_line.ros,
+                           vtt::config::LogSeverity::kError);
+  std::optional<vtt::ros2::RosoutLog> rosout;  // a dry run has no participant
+  if (publisher) rosout.emplace(log.logger(), publisher->participant(), publisher->graph());
+  return node.run(stop, log.out(), log.err());
 }
 
 }  // namespace

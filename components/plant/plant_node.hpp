@@ -45,6 +45,11 @@ class PlantNode {
   /// Log lines go to `out` (information) and `err` (warnings).
   int run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
 
+  /// The node's participant and graph, for endpoints made outside the class (its /rosout writer,
+  /// ros2/graph/rosout_log.hpp).
+  dds::Participant& participant() { return participant_; }
+  ros2::NodeGraph& graph() { return graph_; }
+
  private:
   /// When each periodic publication is next due, and the periods [ns].
   struct Schedule {

@@ -64,11 +64,13 @@ vtt_add_library(ros2_bag
   PUBLIC_LIBS vtt::ros2 vtt::ros2_mcap vtt::dds_transport
   PRIVATE_LIBS yaml-cpp)
 
-# vtt::ros2_graph: ros_discovery_info for a node (needs the DDS transport).
+# vtt::ros2_graph: ros_discovery_info and /rosout for a node (needs the DDS transport).
 if(TARGET vtt::dds)
   vtt_add_library(ros2_graph
-    SOURCES graph/node_graph.cpp
-    PUBLIC_LIBS vtt::dds vtt::ros2)
+    SOURCES
+      graph/node_graph.cpp
+      graph/rosout_log.cpp
+    PUBLIC_LIBS vtt::dds vtt::ros2 vtt::config)
 endif()
 
 # vtt::ros2_discovery: the DDS graph through Cyclone's builtin topics, and its ROS 2 view.

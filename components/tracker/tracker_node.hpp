@@ -42,6 +42,11 @@ class TrackerNode {
   /// Runs until `stop` (exit 0) or max_run_time_s (exit 0 if the goal was reached, else 1).
   int run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
 
+  /// The node's participant and graph, for endpoints made outside the class (its /rosout writer,
+  /// ros2/graph/rosout_log.hpp).
+  dds::Participant& participant() { return participant_; }
+  ros2::NodeGraph& graph() { return graph_; }
+
  private:
   /// The loop's status plus the intake's keys. Precondition: mutex_ held.
   msg::DiagnosticArray status(std::int64_t now_ns) const;

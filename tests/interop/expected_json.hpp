@@ -192,6 +192,12 @@ inline void put(Json& j, const msg::DiagnosticStatus& m) {
   put_each(j, m.values);
   j.end();
 }
+inline void put(Json& j, const msg::Log& m) {
+  j.begin().key("stamp");
+  put(j, m.stamp);
+  j.key("level").value(m.level).key("name").value(m.name).key("msg").value(m.msg);
+  j.key("file").value(m.file).key("function").value(m.function).key("line").value(m.line).end();
+}
 inline void put(Json& j, const msg::DiagnosticArray& m) {
   j.begin().key("header");
   put(j, m.header);

@@ -97,6 +97,18 @@ inline msg::DiagnosticArray diagnostic_array(int k) {
   return m;
 }
 
+inline msg::Log log_record(int k) {
+  msg::Log m;
+  m.stamp = header(k, "").stamp;
+  m.level = static_cast<std::uint8_t>(10 * (1 + k % 5));
+  m.name = k == 0 ? "tracker" : "robot1.tracker";
+  m.msg = k == 0 ? "" : "pose deadline missed (" + std::to_string(k) + " misses)";
+  m.file = k == 1 ? "" : "components/tracker/tracker_node.cpp";
+  m.function = "run";
+  m.line = k == 2 ? 0U : 4'000'000'000U + static_cast<std::uint32_t>(k);
+  return m;
+}
+
 inline msg::Gid gid(int base) {
   msg::Gid g;
   for (std::size_t i = 0; i < g.data.size(); ++i) {

@@ -70,6 +70,10 @@ int run(const std::string& mcap, const std::string& json_path, int samples) {
   bag.topic<m::Path>("/vtt/path", t::path, latched);
   bag.topic<m::MarkerArray>("/vtt/markers", t::marker_array, reliable);
   bag.topic<m::DiagnosticArray>("/diagnostics", t::diagnostic_array, reliable);
+  vtt::dds::QosProfile rosout = latched;  // rclcpp's /rosout profile
+  rosout.history_depth = 1000;
+  rosout.lifespan = std::chrono::seconds(10);
+  bag.topic<m::Log>("/rosout", t::log_record, rosout);
   bag.topic<m::ParticipantEntitiesInfo>("ros_discovery_info", t::participant_entities_info,
                                         latched);
   bag.topic<m::Tube>("/vtt/tube", t::tube, latched);
@@ -78,7 +82,7 @@ int run(const std::string& mcap, const std::string& json_path, int samples) {
   bag.topic<m::StateStamped>("/vtt/debug/true_state", t::state_stamped, sensor);
   std::ofstream(json_path) << bag.finish();
   std::cout << "wrote " << mcap << " and " << json_path << " (" << samples
-            << " samples per topic, 11 topics)\n";
+            << " samples per topic, 12 topics)\n";
   return 0;
 }
 

@@ -32,22 +32,14 @@ const char* const kProbeUsage =
 
 Output: one line per event, "<ms since start> <what> <type> key=value...". Exit 0 when every
 expectation is met, 1 on timeout, 2 on bad usage.
-Types: PoseStamped Twist TwistStamped Path MarkerArray DiagnosticArray ParticipantEntitiesInfo
+Types: PoseStamped Twist TwistStamped Path MarkerArray DiagnosticArray Log ParticipantEntitiesInfo
        Tube StateEnclosure Command StateStamped
 )";
 
 std::vector<std::string> all_probe_types() {
-  return {"PoseStamped",
-          "Twist",
-          "TwistStamped",
-          "Path",
-          "MarkerArray",
-          "DiagnosticArray",
-          "ParticipantEntitiesInfo",
-          "Tube",
-          "StateEnclosure",
-          "Command",
-          "StateStamped"};
+  return {"PoseStamped", "Twist",           "TwistStamped", "Path",
+          "MarkerArray", "DiagnosticArray", "Log",          "ParticipantEntitiesInfo",
+          "Tube",        "StateEnclosure",  "Command",      "StateStamped"};
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "tools/dds_probe/probe_samples.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -113,6 +114,18 @@ msg::DiagnosticArray make_sample(int i) {
                         {{"key", "value " + std::to_string(k)}, {"", ""}}});
   }
   return d;
+}
+template <>
+msg::Log make_sample(int i) {
+  constexpr std::array<std::uint8_t, 5> kLevels = {
+      msg::Log::kDebug, msg::Log::kInfo, msg::Log::kWarn, msg::Log::kError, msg::Log::kFatal};
+  return {{1'700'000'000 + i, 999'999'999U - static_cast<std::uint32_t>(i)},
+          kLevels.at(static_cast<std::size_t>(i) % kLevels.size()),
+          "robot" + std::to_string(i) + ".tracker",
+          "pose deadline missed " + std::to_string(i) + " times",
+          "components/tracker/tracker_node.cpp",
+          "run",
+          161U + static_cast<std::uint32_t>(i)};
 }
 template <>
 msg::ParticipantEntitiesInfo make_sample(int i) {

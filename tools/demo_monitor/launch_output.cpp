@@ -1,5 +1,6 @@
 #include "demo_monitor/launch_output.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 
@@ -17,6 +18,26 @@ bool split_bracket(std::string_view line, std::string_view& inside, std::string_
   inside = line.substr(1, close - 1);
   rest = line.substr(close + 1);
   return true;
+}
+
+/// A node's log line without rcutils' default prefix: "[ERROR] [1700000000.1] [planner]: no
+/// tube" -> "no tube"; any other line as it is.
+std::string_view without_log_prefix(std::string_view line) {
+  constexpr std::array<std::string_view, 5> kSeverities = {"DEBUG", "INFO", "WARN", "ERROR",
+                                                           "FATAL"};
+  std::string_view severity;
+  std::string_view time;
+  std::string_view name;
+  std::string_view rest;
+  std::string_view after_time;
+  if (!split_bracket(line, severity, rest) ||
+      std::find(kSeverities.begin(), kSeverities.end(), severity) == kSeverities.end() ||
+      !rest.starts_with(' ') || !split_bracket(rest.substr(1), time, after_time) ||
+      !after_time.starts_with(' ') || !split_bracket(after_time.substr(1), name, rest) ||
+      !rest.starts_with(": ")) {
+    return line;
+  }
+  return rest.substr(2);
 }
 
 /// "planner-1" -> "planner": the launcher numbers its processes.
@@ -43,7 +64,8 @@ void LaunchOutput::on_line(std::string_view line, bool from_stderr) {
     }
   }
   if (!rest.starts_with(' ')) return;
-  (from_stderr ? last_stderr_ : last_stdout_)[std::string(first)] = std::string(rest.substr(1));
+  (from_stderr ? last_stderr_ : last_stdout_)[std::string(first)] =
+      std::string(without_log_prefix(rest.substr(1)));
 }
 
 void LaunchOutput::on_launcher_message(std::string_view level, const std::string& who,

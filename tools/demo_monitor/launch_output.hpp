@@ -1,6 +1,7 @@
 #pragma once
 /// What the demo learns from vtt_launch's output: the last line each node wrote, and which node
-/// died how. Node lines are "[planner-1] text" (the launcher's prefix); the launcher's own
+/// died how. Node lines are "[planner-1] text" (the launcher's prefix; a node's text is a log
+/// line "[ERROR] [time] [planner]: message", of which the message is kept); the launcher's own
 /// messages are "[LEVEL] [who]: text", among them "[ERROR] [planner-1]: process has died [pid
 /// 42, exit code 1, cmd '...']" and, for a node that could not be started, "[ERROR]
 /// [planner-1]: <why>" (tools/launch/supervisor.cpp).

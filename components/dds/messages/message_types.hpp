@@ -12,6 +12,7 @@
   X(::vtt::msg::Path)                    \
   X(::vtt::msg::MarkerArray)             \
   X(::vtt::msg::DiagnosticArray)         \
+  X(::vtt::msg::Log)                     \
   X(::vtt::msg::ParticipantEntitiesInfo) \
   X(::vtt::msg::Tube)                    \
   X(::vtt::msg::StateEnclosure)          \

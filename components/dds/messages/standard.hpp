@@ -156,6 +156,24 @@ struct DiagnosticArray {
   friend bool operator==(const DiagnosticArray&, const DiagnosticArray&) = default;
 };
 
+// rcl_interfaces: a node's log record, as every ROS 2 node publishes it on /rosout.
+struct Log {
+  // Log.level values, as in rcl_interfaces/msg/Log.msg (rcutils' severities).
+  static constexpr std::uint8_t kDebug = 10;
+  static constexpr std::uint8_t kInfo = 20;
+  static constexpr std::uint8_t kWarn = 30;
+  static constexpr std::uint8_t kError = 40;
+  static constexpr std::uint8_t kFatal = 50;
+  Time stamp;
+  std::uint8_t level = kInfo;
+  std::string name;  ///< the logger: "tracker", "robot1.tracker"
+  std::string msg;
+  std::string file;
+  std::string function;
+  std::uint32_t line = 0;
+  friend bool operator==(const Log&, const Log&) = default;
+};
+
 // rmw_dds_common: the graph information ROS 2 tools read from ros_discovery_info.
 struct Gid {
   std::array<std::uint8_t, 16> data{};

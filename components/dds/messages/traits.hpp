@@ -27,6 +27,7 @@ VTT_MESSAGE_TRAITS(TwistStamped, geometry_msgs);
 VTT_MESSAGE_TRAITS(Path, nav_msgs);
 VTT_MESSAGE_TRAITS(MarkerArray, visualization_msgs);
 VTT_MESSAGE_TRAITS(DiagnosticArray, diagnostic_msgs);
+VTT_MESSAGE_TRAITS(Log, rcl_interfaces);
 VTT_MESSAGE_TRAITS(ParticipantEntitiesInfo, rmw_dds_common);
 VTT_MESSAGE_TRAITS(Tube, vtt_msgs);
 VTT_MESSAGE_TRAITS(StateEnclosure, vtt_msgs);
@@ -42,6 +43,8 @@ std::optional<std::string> validate(const Tube& m);
 std::optional<std::string> validate(const StateEnclosure& m);
 std::optional<std::string> validate(const Command& m);
 std::optional<std::string> validate(const StateStamped& m);
+/// A log record: its level is one of the five of rcl_interfaces/msg/Log, no text holds a NUL.
+std::optional<std::string> validate(const Log& m);
 template <class T>
 std::optional<std::string> validate(const T&) {
   return std::nullopt;

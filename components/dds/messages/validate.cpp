@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "dds/messages/limits.hpp"
 #include "dds/messages/traits.hpp"
@@ -85,10 +86,17 @@ Problem check_nanosec(const std::string& field, std::uint32_t nanosec) {
 // and every C reader cut it there, Fast DDS keeps it, so two readers would see different frames,
 // and the sample cannot be re-sent (msg::check_wire_string refuses it). Found by the messages
 // fuzzer (tests/fuzz).
+Problem check_text(std::string_view field, const std::string& text) {
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    return std::string(field) + ": NUL character at " + std::to_string(nul) + " of " +
+           std::to_string(text.size());
+  }
+  return std::nullopt;
+}
+
 Problem check_header(const Header& h) {
-  if (const std::size_t nul = h.frame_id.find('\0'); nul != std::string::npos) {
-    return "header.frame_id: NUL character at " + std::to_string(nul) + " of " +
-           std::to_string(h.frame_id.size());
+  if (auto p = check_text("header.frame_id", h.frame_id)) {
+    return p;
   }
   return check_nanosec("header.stamp", h.stamp.nanosec);
 }
@@ -242,6 +250,27 @@ std::optional<std::string> validate(const StateStamped& m) {
     return p;
   }
   return check_finite("theta", m.theta);
+}
+
+// rqt_console and ros2 topic echo show the level by name: only rcutils' five severities are
+// records (UNSET, 0, is a logger setting, never a record's level).
+std::optional<std::string> validate(const Log& m) {
+  if (auto p = check_nanosec("stamp", m.stamp.nanosec)) {
+    return p;
+  }
+  if (m.level != Log::kDebug && m.level != Log::kInfo && m.level != Log::kWarn &&
+      m.level != Log::kError && m.level != Log::kFatal) {
+    return "level: " + std::to_string(m.level) +
+           " is not DEBUG, INFO, WARN, ERROR or FATAL (10 to 50)";
+  }
+  for (const auto& [field, text] :
+       {std::pair{"name", &m.name}, std::pair{"msg", &m.msg}, std::pair{"file", &m.file},
+        std::pair{"function", &m.function}}) {
+    if (auto p = check_text(field, *text)) {
+      return p;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace vtt::msg

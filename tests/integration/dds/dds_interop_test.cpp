@@ -12,17 +12,10 @@ namespace {
 
 using std::chrono::seconds;
 
-const std::vector<std::string> kTypes = {"PoseStamped",
-                                         "Twist",
-                                         "TwistStamped",
-                                         "Path",
-                                         "MarkerArray",
-                                         "DiagnosticArray",
-                                         "ParticipantEntitiesInfo",
-                                         "Tube",
-                                         "StateEnclosure",
-                                         "Command",
-                                         "StateStamped"};
+const std::vector<std::string> kTypes = {
+    "PoseStamped", "Twist",           "TwistStamped", "Path",
+    "MarkerArray", "DiagnosticArray", "Log",          "ParticipantEntitiesInfo",
+    "Tube",        "StateEnclosure",  "Command",      "StateStamped"};
 
 struct InteropCase {
   VendorPair vendors;

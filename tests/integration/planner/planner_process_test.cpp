@@ -1,8 +1,10 @@
 // vtt_planner as a real process: exit statuses and messages for the shipped scenarios, a bad
-// file, and, on both vendors, a late-joining reader that still gets the transient-local tube.
+// file, and, on both vendors, a late-joining reader that still gets the transient-local tube
+// and the planner's log on /rosout.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include "core/planning/tube_check.hpp"
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "ros2/graph/rosout_log.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/tube_file.hpp"
 
@@ -88,6 +91,16 @@ TEST(PlannerProcess, BadInputExitsTwoWithFileAndLine) {
 
 class PlannerOverDds : public ::testing::TestWithParam<std::pair<const char*, int>> {};
 
+/// The options of the test's own participant, next to the planner on `domain`.
+dds::ParticipantOptions test_participant(const char* vendor, int domain, const std::string& xml) {
+  dds::ParticipantOptions options;
+  options.vendor = dds::parse_vendor(vendor);
+  options.domain_id = domain;
+  options.node_name = "planner_test";
+  options.config_file = xml;
+  return options;
+}
+
 TEST_P(PlannerOverDds, LateJoinerGetsTheTubeAndSigintExitsZero) {
   const auto [vendor, domain] = GetParam();
   const std::string xml = kSource + "/config/dds/loopback.{vendor}.xml";
@@ -97,12 +110,7 @@ TEST_P(PlannerOverDds, LateJoinerGetsTheTubeAndSigintExitsZero) {
                     "--save-tube", file});
   ASSERT_TRUE(p->wait_for("solved in", 60)) << p->err();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // published before we join
-  dds::ParticipantOptions options;
-  options.vendor = dds::parse_vendor(vendor);
-  options.domain_id = domain;
-  options.node_name = "planner_test";
-  options.config_file = xml;
-  dds::Participant participant(options);
+  dds::Participant participant(test_participant(vendor, domain, xml));
   const dds::QosProfiles qos = dds::load_qos_profiles(kSource + "/config/qos/vtt.yaml");
   std::mutex m;
   std::vector<msg::Tube> got;
@@ -137,6 +145,51 @@ TEST_P(PlannerOverDds, LateJoinerGetsTheTubeAndSigintExitsZero) {
   EXPECT_GT(std::filesystem::file_size(dir.file("fig5.png")), 1000U);
   p->signal(SIGINT);
   EXPECT_EQ(p->wait(30), 0) << p->err();
+}
+
+// The planner's log as ROS 2 tools read it: rcl_interfaces/msg/Log on /rosout (transient local,
+// so a late rqt_console still gets it), named after the node in its namespace, with the text
+// and the severity of each console line.
+TEST_P(PlannerOverDds, PublishesItsLogOnRosout) {
+  const auto [vendor, domain] = GetParam();
+  const std::string xml = kSource + "/config/dds/loopback.{vendor}.xml";
+  auto p = planner({"--dds", vendor, "--domain", std::to_string(domain), "--dds-config", xml,
+                    "--ros-args", "-r", "__ns:=/robot1"});
+  ASSERT_TRUE(p->wait_for("solved in", 60)) << p->err();
+  dds::Participant participant(test_participant(vendor, domain, xml));
+  std::mutex m;
+  std::vector<msg::Log> got;
+  auto reader = participant.create_reader<msg::Log>("/rosout", ros2::rosout_qos(),
+                                                    [&](const msg::Log& l, const dds::SampleInfo&) {
+                                                      const std::lock_guard<std::mutex> lock(m);
+                                                      got.push_back(l);
+                                                    });
+  const auto solved = [&] {
+    const std::lock_guard<std::mutex> lock(m);
+    return std::ranges::any_of(
+        got, [](const msg::Log& l) { return l.msg.find("solved in") != std::string::npos; });
+  };
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!solved() && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  p->signal(SIGINT);
+  EXPECT_EQ(p->wait(30), 0) << p->err();
+  const std::lock_guard<std::mutex> lock(m);
+  ASSERT_TRUE(!got.empty()) << "nothing on /rosout; planner: " << p->out();
+  EXPECT_TRUE(got.front().msg.starts_with("planner: scenario 'reference'")) << got.front().msg;
+  const auto now_s = std::chrono::duration_cast<std::chrono::seconds>(
+                         std::chrono::system_clock::now().time_since_epoch())
+                         .count();
+  for (const msg::Log& l : got) {
+    EXPECT_EQ(l.name, "robot1.planner");
+    EXPECT_EQ(l.level, msg::Log::kInfo) << l.msg;
+    EXPECT_LE(now_s - l.stamp.sec, 120) << l.msg;
+    // Every record was also a console line of the planner, after rcutils' prefix.
+    EXPECT_NE(p->out().find("] [robot1.planner]: " + l.msg + "\n"), std::string::npos) << l.msg;
+  }
+  EXPECT_TRUE(std::ranges::any_of(
+      got, [](const msg::Log& l) { return l.msg.find("solved in") != std::string::npos; }));
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, PlannerOverDds,

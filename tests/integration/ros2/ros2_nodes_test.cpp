@@ -45,7 +45,8 @@ const std::map<std::string, std::string>& plant_publishes() {
       {"/vtt/pose", "vtt_msgs/msg/StateEnclosure"},
       {"/vtt/pose_midpoint", "geometry_msgs/msg/PoseStamped"},
       {"/vtt/debug/ground_truth", "vtt_msgs/msg/StateStamped"},
-      {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}};
+      {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"},
+      {"/rosout", "rcl_interfaces/msg/Log"}};
   return kTopics;
 }
 // The plant checks every command against the tube itself, so it subscribes to it too.
@@ -58,7 +59,8 @@ const std::map<std::string, std::string>& tracker_publishes() {
   static const std::map<std::string, std::string> kTopics = {
       {"/vtt/cmd", "vtt_msgs/msg/Command"},
       {"/vtt/tracker/markers", "visualization_msgs/msg/MarkerArray"},
-      {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}};
+      {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"},
+      {"/rosout", "rcl_interfaces/msg/Log"}};
   return kTopics;
 }
 const std::map<std::string, std::string>& tracker_subscribes() {
@@ -72,7 +74,8 @@ const std::vector<Endpoints>& expected_nodes() {
       {"/planner",
        {{"/vtt/tube", "vtt_msgs/msg/Tube"},
         {"/vtt/planner/markers", "visualization_msgs/msg/MarkerArray"},
-        {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"}},
+        {"/diagnostics", "diagnostic_msgs/msg/DiagnosticArray"},
+        {"/rosout", "rcl_interfaces/msg/Log"}},
        {}},
       {"/tracker", tracker_publishes(), tracker_subscribes()},
       {"/plant", plant_publishes(), plant_subscribes()},
@@ -387,10 +390,11 @@ TEST(Ros2NodesNamespaceTest, TwoRobotsOnOneDomainStayInTheirNamespaces) {
   EXPECT_EQ(node_list(d, names, std::chrono::seconds(90)), names);
   for (const auto& n : want) expect_node_info(d, n);
 
-  // Only /diagnostics is shared; nothing is left at the default namespace's /vtt/... names.
+  // Only /diagnostics and /rosout are shared; nothing is left at the default namespace's /vtt/...
+  // names.
   for (const auto& topic : ros(d, {"topic", "list"})) {
-    EXPECT_TRUE(topic == "/diagnostics" || topic.starts_with("/robot1/vtt/") ||
-                topic.starts_with("/robot2/vtt/"))
+    EXPECT_TRUE(topic == "/diagnostics" || topic == "/rosout" ||
+                topic.starts_with("/robot1/vtt/") || topic.starts_with("/robot2/vtt/"))
         << topic << ": outside the robots' namespaces";
   }
   // Each robot's links join its own nodes only: one writer, its readers, all in its namespace.

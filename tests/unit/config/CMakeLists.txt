@@ -16,3 +16,9 @@ vtt_add_test(vtt_config_ros_arguments_test
   LIBS vtt::config
   LABELS unit
   TIMEOUT 60)
+
+vtt_add_test(vtt_config_log_test
+  SOURCES log_format_test.cpp logger_test.cpp
+  LIBS vtt::config
+  LABELS unit
+  TIMEOUT 60)

@@ -43,6 +43,21 @@ TEST(LaunchOutput, UsesStdoutWhenANodeWroteNoErrorAndKnowsSignalsAndStartFailure
   EXPECT_EQ(f[1].last_line, "executable 'vtt_trackr' not found (searched: /a, /b)");
 }
 
+TEST(LaunchOutput, TheLastLineIsTheMessageOfTheNodesLogLine) {
+  LaunchOutput out;
+  out.on_line("[planner-1] [INFO] [1700000000.123456789] [planner]: planner: scenario 'x'", false);
+  out.on_line("[planner-1] [ERROR] [1700000000.223456789] [planner]: planner: no tube: timeout",
+              true);
+  out.on_line("[plant-3] [WARN] [1700000000.3] [robot1.plant]: stopped: no command", true);
+  out.on_line("[plant-3] [NOTICE] [1] [plant]: kept as it is", true);
+  out.on_line("[ERROR] [planner-1]: process has died [pid 7, exit code 1, cmd 'p']", true);
+  out.on_line("[ERROR] [plant-3]: process has died [pid 8, exit code 2, cmd 'p']", true);
+  const auto f = out.failures();
+  ASSERT_EQ(f.size(), 2U);
+  EXPECT_EQ(f[0].last_line, "planner: no tube: timeout");
+  EXPECT_EQ(f[1].last_line, "[NOTICE] [1] [plant]: kept as it is");
+}
+
 TEST(LaunchOutput, ACleanRunHasNoFailures) {
   LaunchOutput out;
   out.on_line("[INFO] [plant-3]: process has finished cleanly [pid 3]", true);

@@ -36,6 +36,7 @@ TEST(DynamicMessage, EveryTypeDecodesToTheValuesSent) {
   expect_all_decode<msg::Path>(t::path);
   expect_all_decode<msg::MarkerArray>(t::marker_array);
   expect_all_decode<msg::DiagnosticArray>(t::diagnostic_array);
+  expect_all_decode<msg::Log>(t::log_record);
   expect_all_decode<msg::ParticipantEntitiesInfo>(t::participant_entities_info);
   expect_all_decode<msg::Tube>(t::tube);
   expect_all_decode<msg::StateEnclosure>(t::state_enclosure);

@@ -32,6 +32,9 @@ const std::vector<std::pair<std::string, std::string>> kJazzyHashes = {
      "RIHS01_86cb8800b6fb05b5eff1abd7a56f62a5641d3ae9a1c29e78e67e704f1d067dcf"},
     {"diagnostic_msgs/msg/DiagnosticArray",
      "RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e"},
+    // rosidl_generator_c's rcl_interfaces/msg/detail/log__description.c (Jazzy)
+    {"rcl_interfaces/msg/Log",
+     "RIHS01_e28ce254ca8abc06abf92773b74602cdbf116ed34fbaf294fb9f81da9f318eac"},
     {"rmw_dds_common/msg/ParticipantEntitiesInfo",
      "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e"},
 };

@@ -29,6 +29,7 @@
 #include "geometry_msgs/msg/TwistStamped.h"
 #include "geometry_msgs/msg/Vector3.h"
 #include "nav_msgs/msg/Path.h"
+#include "rcl_interfaces/msg/Log.h"
 #include "rmw_dds_common/msg/Gid.h"
 #include "rmw_dds_common/msg/NodeEntitiesInfo.h"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
@@ -99,6 +100,9 @@ void to_wire(const msg::DiagnosticStatus& in, diagnostic_msgs_msg_dds__Diagnosti
 void from_wire(const diagnostic_msgs_msg_dds__DiagnosticStatus_& in, msg::DiagnosticStatus& out);
 void to_wire(const msg::DiagnosticArray& in, diagnostic_msgs_msg_dds__DiagnosticArray_& out);
 void from_wire(const diagnostic_msgs_msg_dds__DiagnosticArray_& in, msg::DiagnosticArray& out);
+// rcl_interfaces
+void to_wire(const msg::Log& in, rcl_interfaces_msg_dds__Log_& out);
+void from_wire(const rcl_interfaces_msg_dds__Log_& in, msg::Log& out);
 // rmw_dds_common
 void to_wire(const msg::Gid& in, rmw_dds_common_msg_dds__Gid_& out);
 void from_wire(const rmw_dds_common_msg_dds__Gid_& in, msg::Gid& out);

@@ -92,6 +92,15 @@ void TypeSupport<msg::DiagnosticArray>::from_wire(const Wire& in, msg::Diagnosti
   detail::from_wire(in, out);
 }
 
+// The idlc descriptor already carries "rcl_interfaces::msg::dds_::Log_" (checked by a unit test).
+const dds_topic_descriptor_t* TypeSupport<msg::Log>::descriptor() {
+  return &rcl_interfaces_msg_dds__Log__desc;
+}
+void TypeSupport<msg::Log>::to_wire(const msg::Log& in, Wire& out) {
+  to_wire_or_nothing(in, out, descriptor());
+}
+void TypeSupport<msg::Log>::from_wire(const Wire& in, msg::Log& out) { detail::from_wire(in, out); }
+
 // The idlc descriptor already carries "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_"
 // (checked by a unit test).
 const dds_topic_descriptor_t* TypeSupport<msg::ParticipantEntitiesInfo>::descriptor() {

@@ -22,6 +22,7 @@ struct geometry_msgs_msg_dds__TwistStamped_;
 struct nav_msgs_msg_dds__Path_;
 struct visualization_msgs_msg_dds__MarkerArray_;
 struct diagnostic_msgs_msg_dds__DiagnosticArray_;
+struct rcl_interfaces_msg_dds__Log_;
 struct rmw_dds_common_msg_dds__ParticipantEntitiesInfo_;
 struct vtt_msgs_msg_dds__Tube_;
 struct vtt_msgs_msg_dds__StateEnclosure_;
@@ -85,6 +86,14 @@ struct TypeSupport<msg::DiagnosticArray> {
   static const dds_topic_descriptor_t* descriptor();
   static void to_wire(const msg::DiagnosticArray& in, Wire& out);
   static void from_wire(const Wire& in, msg::DiagnosticArray& out);
+};
+
+template <>
+struct TypeSupport<msg::Log> {
+  using Wire = ::rcl_interfaces_msg_dds__Log_;
+  static const dds_topic_descriptor_t* descriptor();
+  static void to_wire(const msg::Log& in, Wire& out);
+  static void from_wire(const Wire& in, msg::Log& out);
 };
 
 template <>

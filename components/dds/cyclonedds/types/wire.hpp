@@ -9,6 +9,7 @@
 #include "geometry_msgs/msg/Twist.h"                     // IWYU pragma: export
 #include "geometry_msgs/msg/TwistStamped.h"              // IWYU pragma: export
 #include "nav_msgs/msg/Path.h"                           // IWYU pragma: export
+#include "rcl_interfaces/msg/Log.h"                      // IWYU pragma: export
 #include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"  // IWYU pragma: export
 #include "visualization_msgs/msg/MarkerArray.h"          // IWYU pragma: export
 #include "vtt_msgs/msg/Command.h"                        // IWYU pragma: export

@@ -10,6 +10,7 @@ vtt_add_library(dds_fastdds_types
     sensor_msgs.cpp
     visualization_msgs.cpp
     diagnostic_msgs.cpp
+    rcl_interfaces.cpp
     rmw_dds_common.cpp
     vtt_msgs.cpp
     type_support.cpp

@@ -20,6 +20,7 @@
 #include "geometry_msgs/msg/TwistStamped.h"
 #include "geometry_msgs/msg/Vector3.h"
 #include "nav_msgs/msg/Path.h"
+#include "rcl_interfaces/msg/Log.h"
 #include "rmw_dds_common/msg/Gid.h"
 #include "rmw_dds_common/msg/NodeEntitiesInfo.h"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
@@ -91,6 +92,9 @@ void from_wire(const ::diagnostic_msgs::msg::dds_::DiagnosticStatus_& in,
                msg::DiagnosticStatus& out);
 void to_wire(const msg::DiagnosticArray& in, ::diagnostic_msgs::msg::dds_::DiagnosticArray_& out);
 void from_wire(const ::diagnostic_msgs::msg::dds_::DiagnosticArray_& in, msg::DiagnosticArray& out);
+// rcl_interfaces
+void to_wire(const msg::Log& in, ::rcl_interfaces::msg::dds_::Log_& out);
+void from_wire(const ::rcl_interfaces::msg::dds_::Log_& in, msg::Log& out);
 // rmw_dds_common
 void to_wire(const msg::Gid& in, ::rmw_dds_common::msg::dds_::Gid_& out);
 void from_wire(const ::rmw_dds_common::msg::dds_::Gid_& in, msg::Gid& out);

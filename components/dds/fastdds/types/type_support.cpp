@@ -43,6 +43,9 @@ void TypeSupport<msg::DiagnosticArray>::from_wire(const Wire& in, msg::Diagnosti
   detail::from_wire(in, out);
 }
 
+void TypeSupport<msg::Log>::to_wire(const msg::Log& in, Wire& out) { detail::to_wire(in, out); }
+void TypeSupport<msg::Log>::from_wire(const Wire& in, msg::Log& out) { detail::from_wire(in, out); }
+
 void TypeSupport<msg::ParticipantEntitiesInfo>::to_wire(const msg::ParticipantEntitiesInfo& in,
                                                         Wire& out) {
   detail::to_wire(in, out);

@@ -29,6 +29,10 @@ namespace diagnostic_msgs::msg::dds_ {
 class DiagnosticArray_;
 class DiagnosticArray_PubSubType;
 }  // namespace diagnostic_msgs::msg::dds_
+namespace rcl_interfaces::msg::dds_ {
+class Log_;
+class Log_PubSubType;
+}  // namespace rcl_interfaces::msg::dds_
 namespace rmw_dds_common::msg::dds_ {
 class ParticipantEntitiesInfo_;
 class ParticipantEntitiesInfo_PubSubType;
@@ -99,6 +103,14 @@ struct TypeSupport<msg::DiagnosticArray> {
   using PubSubType = ::diagnostic_msgs::msg::dds_::DiagnosticArray_PubSubType;
   static void to_wire(const msg::DiagnosticArray& in, Wire& out);
   static void from_wire(const Wire& in, msg::DiagnosticArray& out);
+};
+
+template <>
+struct TypeSupport<msg::Log> {
+  using Wire = ::rcl_interfaces::msg::dds_::Log_;
+  using PubSubType = ::rcl_interfaces::msg::dds_::Log_PubSubType;
+  static void to_wire(const msg::Log& in, Wire& out);
+  static void from_wire(const Wire& in, msg::Log& out);
 };
 
 template <>

@@ -9,6 +9,7 @@
 #include "geometry_msgs/msg/TwistPubSubTypes.h"                     // IWYU pragma: export
 #include "geometry_msgs/msg/TwistStampedPubSubTypes.h"              // IWYU pragma: export
 #include "nav_msgs/msg/PathPubSubTypes.h"                           // IWYU pragma: export
+#include "rcl_interfaces/msg/LogPubSubTypes.h"                      // IWYU pragma: export
 #include "rmw_dds_common/msg/ParticipantEntitiesInfoPubSubTypes.h"  // IWYU pragma: export
 #include "visualization_msgs/msg/MarkerArrayPubSubTypes.h"          // IWYU pragma: export
 #include "vtt_msgs/msg/CommandPubSubTypes.h"                        // IWYU pragma: export

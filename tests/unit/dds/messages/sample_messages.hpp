@@ -94,6 +94,16 @@ inline DiagnosticArray diagnostic_array() {
   return m;
 }
 
+inline Log log_record() {
+  return {Time{1'700'000'000, 999'999'999U},
+          Log::kWarn,
+          "robot1.tracker",
+          "pose deadline missed (3 misses)",
+          "tracker_node.cpp",
+          "run",
+          161U};
+}
+
 inline Gid gid(std::uint8_t base) {
   Gid g;
   for (std::size_t i = 0; i < g.data.size(); ++i) {

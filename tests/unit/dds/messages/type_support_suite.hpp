@@ -45,6 +45,7 @@ TYPED_TEST_P(TypeSupportSuite, RoundTripsEveryTopLevelType) {
   expect_round_trips<TypeParam>(path());
   expect_round_trips<TypeParam>(marker_array());
   expect_round_trips<TypeParam>(diagnostic_array());
+  expect_round_trips<TypeParam>(log_record());
   expect_round_trips<TypeParam>(participant_entities_info());
   expect_round_trips<TypeParam>(tube(5));
   expect_round_trips<TypeParam>(state_enclosure());
