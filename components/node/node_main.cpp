@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "config/run_main.hpp"
 
@@ -14,6 +16,22 @@ std::atomic<bool> g_stop{false};  // lock-free, so setting it is async-signal-sa
 static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void request_stop(int /*signo*/) { g_stop.store(true); }
+
+// What "{node options}" stands for in a node's usage: the options and conventions every node
+// shares (read_node_command_line reads them).
+std::string common_help(const std::string& name) {
+  return R"(  --dds VENDOR        DDS implementation (default: $VTT_DDS_VENDOR, $RMW_IMPLEMENTATION, cyclonedds)
+  --domain ID         DDS domain (default: $ROS_DOMAIN_ID or 0)
+  --dds-config FILE   vendor XML ("{vendor}" is replaced by the vendor; default $VTT_DDS_CONFIG)
+  -h, --help          this text
+
+Topic names are relative ROS names, shown here in the default namespace: with
+`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
+
+Without --params-file the node reads its shipped config/)" +
+         name + R"(.yaml (share/vtt/config/ when
+installed): its values are the defaults.)";
+}
 
 }  // namespace
 
@@ -34,7 +52,12 @@ int run_node(int argc, char** argv, const NodeProgram& node,
     const std::optional<NodeCommandLine> command_line =
         read_node_command_line(argc, argv, node.name, node.options);
     if (!command_line) {
-      std::cout << node.usage << '\n' << node.parameters_help();
+      std::string usage(node.usage);
+      constexpr std::string_view kMarker = "{node options}";
+      if (const auto at = usage.find(kMarker); at != std::string::npos) {
+        usage.replace(at, kMarker.size(), common_help(node.name));
+      }
+      std::cout << usage << '\n' << node.parameters_help();
       return 0;
     }
     return body(*command_line);

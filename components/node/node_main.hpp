@@ -33,9 +33,11 @@ const std::atomic<bool>& stop_flag_on_signals();
 
 /// What a node's main says about itself; run_node does the rest.
 struct NodeProgram {
-  std::string_view program;                      ///< the executable, in error lines: "vtt_plant"
-  std::string name;                              ///< the node's default name: "plant"
-  std::string_view usage;                        ///< --help text, before the parameters' help
+  std::string_view program;  ///< the executable, in error lines: "vtt_plant"
+  std::string name;          ///< the node's default name: "plant"
+  /// --help text, before the parameters' help; "{node options}" in it stands for the options
+  /// and conventions every node shares (--dds, --domain, --dds-config, names, parameter files).
+  std::string_view usage;
   std::function<std::string()> parameters_help;  ///< the node's parameters, for --help
   /// Program options that set a parameter (read_node_command_line).
   std::vector<ParameterOption> options = {{"--scenario", "scenario_file"}};

@@ -21,25 +21,16 @@ local, depth 1, so late joiners get it), the rviz scene (obstacles, goal, tube) 
 visualization_msgs/MarkerArray on /vtt/planner/markers, and its status on /diagnostics. Stays
 alive until SIGINT/SIGTERM (or exit_after_s) so the tube remains available.
 
-Topic names are relative ROS names, shown here in the default namespace: with
-`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
-
 Usage: vtt_planner [--scenario FILE] [--save-tube FILE] [--dry-run]
                    [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                    [--ros-args --params-file config/planner.yaml -p name:=value -r from:=to ...]
-
-Without --params-file the node reads its shipped config/planner.yaml (share/vtt/config/ when
-installed): its values are the defaults.
 
 Options:
   --scenario FILE     scenario file (overrides the scenario_file parameter)
   --save-tube FILE    also write the tube to FILE (YAML; components/scenario/tube_file.hpp),
                       for vtt_figure5 (overrides save_tube)
   --dry-run           plan, print and save, without DDS; exit at once
-  --dds VENDOR        DDS implementation (default: $VTT_DDS_VENDOR, $RMW_IMPLEMENTATION, cyclonedds)
-  --domain ID         DDS domain (default: $ROS_DOMAIN_ID or 0)
-  --dds-config FILE   vendor XML ("{vendor}" is replaced by the vendor; default $VTT_DDS_CONFIG)
-  -h, --help          this text
+{node options}
 
 Exit status: 0 a tube was published (then shutdown requested, or exit_after_s passed), 1 no tube
 (the reason is printed: unsolvable, proved before the search by a paving of the free space;

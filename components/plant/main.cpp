@@ -12,21 +12,12 @@ commands from /vtt/cmd inside their validity window, refuses late, expired, out-
 non-finite and old commands, brakes at once when commands stop, and reports on /diagnostics.
 The true state leaves the process only on /vtt/debug/ground_truth (tests and figures).
 
-Topic names are relative ROS names, shown here in the default namespace: with
-`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
-
 Usage: vtt_plant [--scenario FILE] [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                  [--ros-args --params-file config/plant.yaml -p name:=value -r from:=to ...]
 
-Without --params-file the node reads its shipped config/plant.yaml (share/vtt/config/ when
-installed): its values are the defaults.
-
 Options:
   --scenario FILE     scenario file (overrides the scenario_file parameter)
-  --dds VENDOR        DDS implementation (default: $VTT_DDS_VENDOR, $RMW_IMPLEMENTATION, cyclonedds)
-  --domain ID         DDS domain (default: $ROS_DOMAIN_ID or 0)
-  --dds-config FILE   vendor XML ("{vendor}" is replaced by the vendor; default $VTT_DDS_CONFIG)
-  -h, --help          this text
+{node options}
 
 Exit status: 0 goal reached (or shutdown requested by SIGINT/SIGTERM), 1 goal not reached within
 max_run_time_s or a run-time failure, 2 bad arguments or configuration (file:line: problem).

@@ -17,21 +17,12 @@ malformed, in another frame, without its start in its first box, or with a box o
 scenario's workspace or meeting one of its obstacles is refused (log line and /diagnostics keys
 tubes_refused_at_intake, last_tube_intake_refusal) and the tube in use is kept.
 
-Topic names are relative ROS names, shown here in the default namespace: with
-`--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
-
 Usage: vtt_tracker [--scenario FILE] [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
                    [--ros-args --params-file config/tracker.yaml -p name:=value -r from:=to ...]
 
-Without --params-file the node reads its shipped config/tracker.yaml (share/vtt/config/ when
-installed): its values are the defaults.
-
 Options:
   --scenario FILE     scenario file (overrides the scenario_file parameter)
-  --dds VENDOR        DDS implementation (default: $VTT_DDS_VENDOR, $RMW_IMPLEMENTATION, cyclonedds)
-  --domain ID         DDS domain (default: $ROS_DOMAIN_ID or 0)
-  --dds-config FILE   vendor XML ("{vendor}" is replaced by the vendor; default $VTT_DDS_CONFIG)
-  -h, --help          this text
+{node options}
 
 Exit status: 0 shutdown requested (or the goal reached by max_run_time_s), 1 goal not reached by
 max_run_time_s or a run-time failure, 2 bad arguments or configuration (file:line: problem).
