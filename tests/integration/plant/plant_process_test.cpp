@@ -317,6 +317,28 @@ TEST(PlantProcess, ExitsWithStatusOneWhenTheGoalIsNotReachedInTime) {
   EXPECT_NE(plant->err().find("goal not reached"), std::string::npos) << plant->err();
 }
 
+TEST(PlantProcess, ALongerTubeExtendsTheRunLimitToTwiceItsDuration) {
+  // max_run_time_s 1 s, a tube of 3 s: the plant gives up 6 s after the tube, not after 1 s.
+  const Lease lease(kFirstDomain, kDomains);
+  auto plant = start_plant("cyclonedds", lease.domain(), {"max_run_time_s:=1.0"});
+  PlantPeer peer(dds::Vendor::kCycloneDds, lease.domain(), vendor_xml(),
+                 kSource + "/config/qos/vtt.yaml");
+  msg::Tube tube = open_tube();
+  tube.boxes[0].time = {0.0, 3.0};
+  peer.send_tube(tube);
+  ASSERT_TRUE(PlantPeer::wait_until([&] { return peer.count("tube_plan_id") == 1; }, 30))
+      << plant->err();
+  const auto received = std::chrono::steady_clock::now();
+  EXPECT_EQ(plant->wait(60), 1) << plant->err();
+  const double after_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - received).count();
+  // The tube arrived before its status said so: at most 6 s from here, and at least 6 s minus
+  // how late the status came (a status period of 0.2 s, a stall); old rule: ~0.5 s.
+  EXPECT_GT(after_s, 4.0) << plant->err();
+  EXPECT_LT(after_s, 20.0) << plant->err();
+  EXPECT_NE(plant->err().find("twice the tube's duration"), std::string::npos) << plant->err();
+}
+
 TEST(PlantProcess, HelpAndConfigurationErrors) {
   LauncherProcess help(VTT_PLANT_EXE, {"--help"});
   EXPECT_EQ(help.wait(10), 0);
