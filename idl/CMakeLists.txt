@@ -38,8 +38,25 @@ set(VTT_IDL_TYPES
   vtt_msgs/msg/TimedStateBox
   vtt_msgs/msg/Command
   vtt_msgs/msg/StateStamped)
-# Used by the .msg <-> IDL conformance test (tests/unit/dds/messages).
+# The types that are topics of their own (the rest are only nested in them): each vendor's type
+# support and the transport are instantiated for these.
+set(VTT_IDL_TOPIC_TYPES
+  geometry_msgs/msg/PoseStamped
+  geometry_msgs/msg/Twist
+  geometry_msgs/msg/TwistStamped
+  nav_msgs/msg/Path
+  visualization_msgs/msg/MarkerArray
+  diagnostic_msgs/msg/DiagnosticArray
+  rcl_interfaces/msg/Log
+  rmw_dds_common/msg/ParticipantEntitiesInfo
+  vtt_msgs/msg/Tube
+  vtt_msgs/msg/StateEnclosure
+  vtt_msgs/msg/Command
+  vtt_msgs/msg/StateStamped)
+# Used by the generated message code (tools/cmake/VttIdl.cmake) and by the .msg <-> IDL
+# conformance test (tests/unit/dds/messages).
 set(VTT_IDL_TYPES "${VTT_IDL_TYPES}" PARENT_SCOPE)
+set(VTT_IDL_TOPIC_TYPES "${VTT_IDL_TOPIC_TYPES}" PARENT_SCOPE)
 set(VTT_IDL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}" PARENT_SCOPE)
 
 vtt_idl_generate(

@@ -61,7 +61,7 @@ msg::MarkerArray scene_markers(const Scenario& s, const Tube& tube, msg::Time st
                                const std::string& frame_id) {
   msg::MarkerArray a;
   msg::Marker clear = base_marker("", 0, 0, stamp, frame_id);
-  clear.action = msg::Marker::kDeleteAll;
+  clear.action = msg::Marker::kDeleteall;
   a.markers.push_back(clear);
   a.markers.push_back(outline("workspace", s.workspace(0), s.workspace(1), {0.5F, 0.5F, 0.5F, 1.0F},
                               0.03, stamp, frame_id));

@@ -108,7 +108,7 @@ msg::MarkerArray tracker_markers(const tracking::CycleReport& report, const Stat
   // horizon_enclosure (and spline: the whole Hermite spline).
   msg::MarkerArray a;
   msg::Marker clear = marker("", 0, stamp_ns, frame_id);
-  clear.action = msg::Marker::kDeleteAll;
+  clear.action = msg::Marker::kDeleteall;
   a.markers.push_back(clear);
   msg::Marker box = marker("pose_enclosure", msg::Marker::kLineList, stamp_ns, frame_id);
   box.scale.x = 0.005;

@@ -109,3 +109,43 @@ function(vtt_idl_generate)
     set_target_properties(${t} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
   endforeach()
 endfunction()
+
+# The C++ a message type costs, generated from its .msg file by tools/idl/generate_messages.py
+# (rosidl_adapter reads the .msg): BACKEND plain (the plain structs and the top-level type list),
+# fastdds or cyclonedds (that vendor's type support and conversions). The generated headers go
+# to <OUT_DIR>/ (an include directory of its own), the generated source to OUT_SOURCE.
+#
+#   vtt_generate_message_code(BACKEND b TARGET t OUT_DIR var OUT_SOURCE var)
+function(vtt_generate_message_code)
+  cmake_parse_arguments(ARG "" "BACKEND;TARGET;OUT_DIR;OUT_SOURCE" "" ${ARGN})
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  set(msgs "")
+  foreach(type IN LISTS VTT_IDL_TYPES)
+    string(REGEX MATCH "^[^/]+" pkg "${type}")
+    if(pkg STREQUAL "vtt_msgs")
+      list(APPEND msgs "${VTT_IDL_ROOT}/${type}.msg")
+    else()
+      list(APPEND msgs "${VTT_IDL_ROOT}/ros2_reference/${type}.msg")
+    endif()
+  endforeach()
+  if(ARG_BACKEND STREQUAL "plain")
+    set(outputs "${out}/dds/messages/standard.hpp" "${out}/dds/messages/vtt_msgs.hpp"
+                "${out}/dds/messages/message_types.hpp")
+    set(source "")
+  else()
+    set(outputs "${out}/dds/${ARG_BACKEND}/types/type_support.hpp"
+                "${out}/dds/${ARG_BACKEND}/types/wire.hpp" "${out}/conversions.cpp")
+    set(source "${out}/conversions.cpp")
+  endif()
+  set(script "${PROJECT_SOURCE_DIR}/tools/idl/generate_messages.py")
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND /usr/bin/python3 ${script} --backend ${ARG_BACKEND} --root ${VTT_IDL_ROOT}
+            --out ${out} --types ${VTT_IDL_TYPES} --topics ${VTT_IDL_TOPIC_TYPES}
+    DEPENDS ${script} ${msgs}
+    COMMENT "generate_messages --backend ${ARG_BACKEND}"
+    VERBATIM)
+  add_custom_target(${ARG_TARGET} DEPENDS ${outputs})
+  set(${ARG_OUT_DIR} "${out}" PARENT_SCOPE)
+  set(${ARG_OUT_SOURCE} "${source}" PARENT_SCOPE)
+endfunction()

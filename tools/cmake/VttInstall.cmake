@@ -112,6 +112,9 @@ foreach(dir IN LISTS _vtt_public_header_dirs)
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vtt/${dir}
     FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+# The plain message structs are generated (tools/idl/generate_messages.py).
+install(DIRECTORY ${VTT_MESSAGES_GENERATED_DIR}/dds/messages/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vtt/dds/messages FILES_MATCHING PATTERN "*.hpp")
 install(TARGETS ${_vtt_installed_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # bringup/test holds the fault-injection launch of the tests, not for users.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bringup/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vtt/bringup

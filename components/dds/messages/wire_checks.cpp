@@ -17,7 +17,11 @@ void check_wire_string(std::string_view field, const std::string& value, std::si
   }
 }
 
-void check_wire_sequence(std::string_view field, std::size_t size) {
+void check_wire_sequence(std::string_view field, std::size_t size, std::size_t max_elements) {
+  if (size > max_elements) {
+    throw std::length_error(std::string(field) + ": sequence of " + std::to_string(size) +
+                            " elements exceeds the wire bound of " + std::to_string(max_elements));
+  }
   if (size > std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error(std::string(field) + ": sequence of " + std::to_string(size) +
                             " elements does not fit CDR's 32-bit length");

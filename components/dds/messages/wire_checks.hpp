@@ -14,7 +14,9 @@ namespace vtt::msg {
 void check_wire_string(std::string_view field, const std::string& value,
                        std::size_t max_chars = std::numeric_limits<std::size_t>::max());
 
-/// Throws std::length_error when a sequence has more elements than CDR's 32-bit length can say.
-void check_wire_sequence(std::string_view field, std::size_t size);
+/// Throws std::length_error when a sequence has more elements than its bound (a bounded IDL
+/// sequence) or than CDR's 32-bit length can say.
+void check_wire_sequence(std::string_view field, std::size_t size,
+                         std::size_t max_elements = std::numeric_limits<std::size_t>::max());
 
 }  // namespace vtt::msg

@@ -236,7 +236,7 @@ TEST(TrackerLoop, ACommandMadeAtThePosesArrivalIsTheOneTheLoopWouldMakeLater) {
     ASSERT_EQ(a.command.has_value(), l.command.has_value()) << seq;
     const std::optional<msg::MarkerArray> m = at_arrival.take_markers();
     ASSERT_TRUE(m.has_value()) << seq;
-    EXPECT_EQ(m->markers.front().action, msg::Marker::kDeleteAll);
+    EXPECT_EQ(m->markers.front().action, msg::Marker::kDeleteall);
     EXPECT_EQ(node::to_ns(m->markers.front().header.stamp), arrival);
     EXPECT_FALSE(at_arrival.take_markers().has_value());  // taken
     if (!a.command) continue;

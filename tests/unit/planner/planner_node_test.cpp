@@ -67,7 +67,7 @@ TEST(PlannerNode, SolvedPlanPublishesACheckedTubeSceneAndStatus) {
   EXPECT_EQ(t.obstacles.size(), 2U);
   EXPECT_EQ(t.goal.theta.upper, std::numeric_limits<double>::infinity());
   ASSERT_EQ(rec.markers.size(), 2U);  // the scene before planning, then with the tube
-  EXPECT_EQ(rec.markers[0].markers.front().action, msg::Marker::kDeleteAll);
+  EXPECT_EQ(rec.markers[0].markers.front().action, msg::Marker::kDeleteall);
   EXPECT_EQ(count_ns(rec.markers[0], "obstacles"), 2);
   EXPECT_EQ(count_ns(rec.markers[0], "tube"), 0);
   EXPECT_EQ(count_ns(rec.markers[1], "tube"), 1);
