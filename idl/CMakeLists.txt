@@ -15,7 +15,16 @@ set(VTT_IDL_TYPES
   geometry_msgs/msg/PoseStamped
   geometry_msgs/msg/Twist
   geometry_msgs/msg/TwistStamped
+  geometry_msgs/msg/PoseWithCovariance
+  geometry_msgs/msg/PoseWithCovarianceStamped
+  geometry_msgs/msg/TwistWithCovariance
+  geometry_msgs/msg/Transform
+  geometry_msgs/msg/TransformStamped
   nav_msgs/msg/Path
+  nav_msgs/msg/MapMetaData
+  nav_msgs/msg/OccupancyGrid
+  nav_msgs/msg/Odometry
+  tf2_msgs/msg/TFMessage
   sensor_msgs/msg/CompressedImage
   visualization_msgs/msg/UVCoordinate
   visualization_msgs/msg/MeshFile
@@ -44,7 +53,11 @@ set(VTT_IDL_TOPIC_TYPES
   geometry_msgs/msg/PoseStamped
   geometry_msgs/msg/Twist
   geometry_msgs/msg/TwistStamped
+  geometry_msgs/msg/PoseWithCovarianceStamped
   nav_msgs/msg/Path
+  nav_msgs/msg/OccupancyGrid
+  nav_msgs/msg/Odometry
+  tf2_msgs/msg/TFMessage
   visualization_msgs/msg/MarkerArray
   diagnostic_msgs/msg/DiagnosticArray
   rcl_interfaces/msg/Log

@@ -89,19 +89,12 @@ void check(std::span<const std::uint8_t> payload) {
 
 using Check = void (*)(std::span<const std::uint8_t>);
 namespace msg = vtt::msg;
-constexpr Check kChecks[] = {
-    check<msg::Tube>,
-    check<msg::StateEnclosure>,
-    check<msg::Command>,
-    check<msg::StateStamped>,
-    check<msg::PoseStamped>,
-    check<msg::Twist>,
-    check<msg::TwistStamped>,
-    check<msg::Path>,
-    check<msg::MarkerArray>,
-    check<msg::DiagnosticArray>,
-    check<msg::ParticipantEntitiesInfo>,
-};
+// Every topic type, from the one list the transport instantiates from.
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
+#define VTT_FUZZ_CHECK(T) check<T>,
+constexpr Check kChecks[] = {VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_FUZZ_CHECK)};
+#undef VTT_FUZZ_CHECK
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -122,6 +123,9 @@ int main(int argc, char** argv) {
         vtt::probe::parse_probe_options(std::vector<std::string>(argv + 1, argv + argc), help);
     if (help) {
       std::fputs(vtt::probe::kProbeUsage, stdout);
+      for (const std::string& type : vtt::probe::all_probe_types())
+        std::printf(" %s", type.c_str());
+      std::fputs("\n", stdout);
       return 0;
     }
   } catch (const std::exception& e) {

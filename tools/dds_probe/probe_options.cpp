@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "dds/messages/message_types.hpp"
 #include "dds/transport/command_line.hpp"
 
 namespace vtt::probe {
@@ -32,14 +33,18 @@ const char* const kProbeUsage =
 
 Output: one line per event, "<ms since start> <what> <type> key=value...". Exit 0 when every
 expectation is met, 1 on timeout, 2 on bad usage.
-Types: PoseStamped Twist TwistStamped Path MarkerArray DiagnosticArray Log ParticipantEntitiesInfo
-       Tube StateEnclosure Command StateStamped
-)";
+Types (every topic type vtt has):)";
 
 std::vector<std::string> all_probe_types() {
-  return {"PoseStamped", "Twist",           "TwistStamped", "Path",
-          "MarkerArray", "DiagnosticArray", "Log",          "ParticipantEntitiesInfo",
-          "Tube",        "StateEnclosure",  "Command",      "StateStamped"};
+  std::vector<std::string> names;
+  // NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
+#define VTT_PROBE_NAME(T) \
+  names.emplace_back(     \
+      msg::MessageTraits<T>::kRosName.substr(msg::MessageTraits<T>::kRosName.rfind('/') + 1));
+  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_PROBE_NAME)
+#undef VTT_PROBE_NAME
+  // NOLINTEND(bugprone-macro-parentheses)
+  return names;
 }
 
 namespace {

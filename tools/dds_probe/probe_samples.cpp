@@ -11,8 +11,7 @@ namespace vtt::probe {
 
 namespace {
 
-// A double that uses the whole mantissa and depends on (i, k).
-double value(int i, int k) { return (i + 1) * 1.0 / 3.0 - k * 0.7071067811865476 + 1e-310 * k; }
+double value(int i, int k) { return detail::sample_value(i, k); }
 
 msg::Interval interval(int i, int k) {
   const double lo = value(i, k);
@@ -26,35 +25,6 @@ msg::Header header(int i, std::string_view frame) {
 
 msg::StateBox state_box(int i, int k) {
   return {interval(i, k), interval(i, k + 1), interval(i, k + 2)};
-}
-
-msg::Pose pose(int i, int k) {
-  return {{value(i, k), -value(i, k + 1), value(i, k + 2) * 1e6},
-          {0.5 + i * 1e-3, -0.5, 0.25 * k, 0.125}};
-}
-
-msg::Marker marker(int i, int k) {
-  msg::Marker m;
-  m.header = header(i + k, "marker");
-  m.ns = "ns" + std::to_string(k);
-  m.id = -k - i;
-  m.type = msg::Marker::kLineStrip;
-  m.action = msg::Marker::kAdd;
-  m.pose = pose(i, k);
-  m.scale = {0.1, 0.2, 0.3 + i};
-  m.color = {0.25F, 0.5F, 0.75F, 1.0F - static_cast<float>(k) / 16};
-  m.lifetime = {k, static_cast<std::uint32_t>(i)};
-  m.frame_locked = (k % 2) == 1;
-  for (int p = 0; p < 3 + i; ++p) m.points.push_back({value(i, p), value(p, i), -1.0 * p});
-  m.colors.push_back({0.1F, 0.2F, 0.3F, static_cast<float>(i)});
-  m.texture_resource = "file:///t" + std::to_string(i);
-  m.texture = {header(i, "tex"), "png", {0, 255, static_cast<std::uint8_t>(i)}};
-  m.uv_coordinates = {{0.5F, static_cast<float>(k)}};
-  m.text = k == 0 ? "" : "text \"" + std::to_string(i) + "\"\n";
-  m.mesh_resource = "package://m" + std::to_string(k);
-  m.mesh_file = {"mesh.stl", {1, 2, 3, static_cast<std::uint8_t>(k)}};
-  m.mesh_use_embedded_materials = (k % 2) == 0;
-  return m;
 }
 
 msg::Tube tube(int i, std::size_t boxes) {
@@ -80,42 +50,6 @@ msg::Tube tube(int i, std::size_t boxes) {
 }  // namespace
 
 template <>
-msg::PoseStamped make_sample(int i) {
-  return {header(i, "map"), pose(i, 1)};
-}
-template <>
-msg::Twist make_sample(int i) {
-  return {{value(i, 1), value(i, 2), value(i, 3)}, {-value(i, 4), 0.5, 1e300}};
-}
-template <>
-msg::TwistStamped make_sample(int i) {
-  return {header(i, "base_link"), make_sample<msg::Twist>(i + 1)};
-}
-template <>
-msg::Path make_sample(int i) {
-  msg::Path p{header(i, "map"), {}};
-  for (int k = 0; k < 4 + i; ++k) p.poses.push_back({header(k, "p"), pose(i, k)});
-  return p;
-}
-template <>
-msg::MarkerArray make_sample(int i) {
-  msg::MarkerArray a;
-  for (int k = 0; k < 3; ++k) a.markers.push_back(marker(i, k));
-  return a;
-}
-template <>
-msg::DiagnosticArray make_sample(int i) {
-  msg::DiagnosticArray d{header(i, "diag"), {}};
-  for (int k = 0; k < 2 + i % 3; ++k) {
-    d.status.push_back({static_cast<std::uint8_t>(k % 4),
-                        "/vtt/node" + std::to_string(k),
-                        "message " + std::to_string(i),
-                        "hw" + std::to_string(k),
-                        {{"key", "value " + std::to_string(k)}, {"", ""}}});
-  }
-  return d;
-}
-template <>
 msg::Log make_sample(int i) {
   constexpr std::array<std::uint8_t, 5> kLevels = {
       msg::Log::kDebug, msg::Log::kInfo, msg::Log::kWarn, msg::Log::kError, msg::Log::kFatal};
@@ -126,25 +60,6 @@ msg::Log make_sample(int i) {
           "components/tracker/tracker_node.cpp",
           "run",
           161U + static_cast<std::uint32_t>(i)};
-}
-template <>
-msg::ParticipantEntitiesInfo make_sample(int i) {
-  msg::ParticipantEntitiesInfo info;
-  for (std::size_t b = 0; b < info.gid.data.size(); ++b) {
-    info.gid.data[b] = static_cast<std::uint8_t>(i * 16 + static_cast<int>(b));
-  }
-  for (int n = 0; n < 2; ++n) {
-    msg::NodeEntitiesInfo node{"/ns" + std::to_string(i), "node_" + std::to_string(n), {}, {}};
-    for (int e = 0; e < n + 1; ++e) {
-      msg::Gid g;
-      g.data.fill(static_cast<std::uint8_t>(0xa0 + e + i));
-      node.reader_gid_seq.push_back(g);
-      g.data[15] = 0x03;
-      node.writer_gid_seq.push_back(g);
-    }
-    info.node_entities_info_seq.push_back(node);
-  }
-  return info;
 }
 template <>
 msg::Tube make_sample(int i) {

@@ -179,6 +179,11 @@ def plain_struct(m):
             init = "{}"
         out += f"  {f.plain_type()} {f.name}{init};\n"
     out += f"  friend bool operator==(const {m.name}&, const {m.name}&) = default;\n"
+    out += ("  /// Calls visit(\"name\", self.name) for every field, in wire order (`self` is a\n"
+            f"  /// {m.name} or a const one): what generic code (samples, JSON, fuzzers) walks.\n"
+            "  template <class Self, class Visitor>\n"
+            "  static void for_each_field(Self& self, Visitor&& visit) {\n" +
+            "".join(f'    visit("{f.name}", self.{f.name});\n' for f in m.fields) + "  }\n")
     out += "};\n"
     return out
 

@@ -12,7 +12,7 @@ add_dependencies(vtt_dds_probe_test_support dds_probe)
 
 vtt_add_test(dds_interop_test
   SOURCES dds_interop_test.cpp
-  LIBS vtt_dds_probe_test_support
+  LIBS vtt_dds_probe_test_support vtt::messages
   LABELS integration dds
   TIMEOUT 600)
 vtt_add_test(dds_qos_events_test

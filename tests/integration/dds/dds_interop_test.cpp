@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
+#include <vector>
 
+#include "dds/messages/message_types.hpp"
 #include "probe_test_support.hpp"
 
 namespace vtt::test {
@@ -12,10 +15,19 @@ namespace {
 
 using std::chrono::seconds;
 
-const std::vector<std::string> kTypes = {
-    "PoseStamped", "Twist",           "TwistStamped", "Path",
-    "MarkerArray", "DiagnosticArray", "Log",          "ParticipantEntitiesInfo",
-    "Tube",        "StateEnclosure",  "Command",      "StateStamped"};
+// Every topic type (the transport's one list), by the name dds_probe knows it by.
+std::vector<std::string> all_types() {
+  std::vector<std::string> names;
+  // NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments
+#define VTT_TYPE_NAME(T) \
+  names.emplace_back(    \
+      msg::MessageTraits<T>::kRosName.substr(msg::MessageTraits<T>::kRosName.rfind('/') + 1));
+  VTT_DDS_FOR_EACH_MESSAGE_TYPE(VTT_TYPE_NAME)
+#undef VTT_TYPE_NAME
+  // NOLINTEND(bugprone-macro-parentheses)
+  return names;
+}
+const std::vector<std::string> kTypes = all_types();
 
 struct InteropCase {
   VendorPair vendors;
