@@ -1,6 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(config)
 add_subdirectory(scenario)
+add_subdirectory(map_io)  # map files (Nav2 map_server format) -> vtt::map grids
 add_subdirectory(dds)
 add_subdirectory(ros2)
 if(TARGET vtt::dds)

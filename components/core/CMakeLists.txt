@@ -22,3 +22,5 @@ add_subdirectory(tracking)
 # planning/: own library vtt::planning on top of vtt::core
 add_subdirectory(planning)
 add_subdirectory(plant)
+# map/: occupancy grids and their obstacle boxes, vtt::map on top of vtt::core
+add_subdirectory(map)
