@@ -1,6 +1,7 @@
 add_subdirectory(bench)
 add_subdirectory(launch)
 add_subdirectory(figure)
+add_subdirectory(bench_compare)  # vtt_bench_compare: the value of the proof (issue 21)
 add_subdirectory(dds_probe)
 if(TARGET vtt::plant_node AND TARGET vtt::figure)
   add_subdirectory(demo_monitor)  # vtt_demo: the main demo's driver, summary and Figure 6
