@@ -3,6 +3,11 @@ if(VTT_BUILD_BENCHMARKS)
   vtt_add_executable(vtt_bench_integrator
     SOURCES bench_integrator.cpp
     LIBS vtt::core)
+  # maps -> obstacle boxes (issue 16): boxes and times per map, against one box per cell
+  vtt_add_executable(vtt_bench_map
+    SOURCES bench_map.cpp
+    LIBS vtt::map_io)
+  target_compile_definitions(vtt_bench_map PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # planner benchmark (issue 4): box-RRT vs OMPL's RRT (libompl-dev) on the same map
   # Only libompl itself: OMPL_LIBRARIES also names boost .so links that only the -dev packages
   # of boost serialization/filesystem provide, which the header-only use here does not need.

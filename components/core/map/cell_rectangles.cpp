@@ -1,61 +1,86 @@
 #include "core/map/cell_rectangles.hpp"
 
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 
 namespace vtt::map {
 
 namespace {
 
-// The obstacle mask, row-major (width columns), read through (i, j).
+// The obstacle mask, one bit per cell, rows of whole 64-bit words (bits past the width stay
+// clear): mostly free rows are skipped a word at a time, and the mask is 1/8 of a byte grid
+// (depot: 23 kB), so its buffers stay small (fresh large buffers cost page faults).
 class Mask {
  public:
-  Mask(int width, int height, std::vector<unsigned char> cells)
-      : width_(width), height_(height), cells_(std::move(cells)) {}
+  Mask(int width, int height)
+      : width_(width),
+        height_(height),
+        words_per_row_((static_cast<std::size_t>(width) + 63) / 64),
+        words_(words_per_row_ * static_cast<std::size_t>(height), 0) {}
   static Mask of(const OccupancyGrid& grid) {
-    std::vector<unsigned char> m(grid.cells.size());
-    for (std::size_t k = 0; k < m.size(); ++k) m[k] = is_obstacle(grid.cells[k]) ? 1 : 0;
-    return {grid.width, grid.height, std::move(m)};
+    Mask m(grid.width, grid.height);
+    std::size_t k = 0;
+    for (int j = 0; j < grid.height; ++j) {
+      for (int i = 0; i < grid.width; ++i, ++k) {
+        if (is_obstacle(grid.cells[k])) m.set(i, j);
+      }
+    }
+    return m;
   }
   Mask transposed() const {
-    std::vector<unsigned char> t(cells_.size());
+    Mask t(height_, width_);
     for (int j = 0; j < height_; ++j) {
-      for (int i = 0; i < width_; ++i) t[index(j, i, height_)] = get(i, j);
+      for (int i = next_set(0, j); i < width_; i = next_set(i + 1, j)) t.set(j, i);
     }
-    return {height_, width_, std::move(t)};
+    return t;
   }
   int width() const { return width_; }
   int height() const { return height_; }
-  bool get(int i, int j) const { return cells_[index(i, j, width_)] != 0; }
-  void clear(int i, int j) { cells_[index(i, j, width_)] = 0; }
-  // Whether cells [i0, i1) of row j are all set.
-  bool segment(int i0, int i1, int j) const {
-    for (int i = i0; i < i1; ++i) {
-      if (!get(i, j)) return false;
-    }
-    return true;
+  void set(int i, int j) { word(i, j) |= bit(i); }
+  void clear(int i, int j) { word(i, j) &= ~bit(i); }
+  // This mask's cells copied into `other`, reusing its storage.
+  void copy_to(Mask& other) const {
+    other.width_ = width_;
+    other.height_ = height_;
+    other.words_per_row_ = words_per_row_;
+    other.words_.assign(words_.begin(), words_.end());
   }
+  // First set cell at or after column i of row j (width if none).
+  int next_set(int i, int j) const { return find(i, j, 0); }
   // End (exclusive) of the run of set cells starting at (i, j).
-  int run_end(int i, int j) const {
-    while (i < width_ && get(i, j)) ++i;
-    return i;
-  }
+  int run_end(int i, int j) const { return find(i, j, ~std::uint64_t{0}); }
+  // Whether cells [i0, i1) of row j are all set.
+  bool segment(int i0, int i1, int j) const { return run_end(i0, j) >= i1; }
 
  private:
-  static std::size_t index(int i, int j, int width) {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-           static_cast<std::size_t>(i);
+  static std::uint64_t bit(int i) { return std::uint64_t{1} << (static_cast<unsigned>(i) % 64); }
+  std::size_t row(int j) const { return static_cast<std::size_t>(j) * words_per_row_; }
+  std::uint64_t& word(int i, int j) { return words_[row(j) + static_cast<std::size_t>(i) / 64]; }
+  // First column >= i whose bit differs from the bits of `flip` (0: first set, ~0: first
+  // clear), capped at the width.
+  int find(int i, int j, std::uint64_t flip) const {
+    if (i >= width_) return width_;
+    std::size_t w = static_cast<std::size_t>(i) / 64;
+    std::uint64_t bits = (words_[row(j) + w] ^ flip) & (~std::uint64_t{0} << (i % 64));
+    while (bits == 0) {
+      if (++w >= words_per_row_) return width_;
+      bits = words_[row(j) + w] ^ flip;
+    }
+    const int found = static_cast<int>(w * 64) + std::countr_zero(bits);
+    return found < width_ ? found : width_;
   }
   int width_;
   int height_;
-  std::vector<unsigned char> cells_;
+  std::size_t words_per_row_;
+  std::vector<std::uint64_t> words_;
 };
 
 std::vector<CellRect> row_runs(const Mask& mask) {
   std::vector<CellRect> rects;
   for (int j = 0; j < mask.height(); ++j) {
-    for (int i = 0; i < mask.width(); ++i) {
-      if (!mask.get(i, j)) continue;
+    for (int i = mask.next_set(0, j); i < mask.width(); i = mask.next_set(i, j)) {
       const int end = mask.run_end(i, j);
       rects.push_back({i, j, end, j + 1});
       i = end;
@@ -71,8 +96,7 @@ std::vector<CellRect> stacked_runs(const Mask& mask) {
   for (int j = 0; j < mask.height(); ++j) {
     next.clear();
     std::size_t k = 0;  // runs of row j and open rectangles are both sorted by i0
-    for (int i = 0; i < mask.width(); ++i) {
-      if (!mask.get(i, j)) continue;
+    for (int i = mask.next_set(0, j); i < mask.width(); i = mask.next_set(i, j)) {
       const int end = mask.run_end(i, j);
       while (k < open.size() && rects[open[k]].i0 < i) ++k;
       if (k < open.size() && rects[open[k]].i0 == i && rects[open[k]].i1 == end) {
@@ -89,18 +113,19 @@ std::vector<CellRect> stacked_runs(const Mask& mask) {
   return rects;
 }
 
-std::vector<CellRect> greedy(Mask mask) {
+// `mask` is the scratch copy the rectangles are cleared from.
+std::vector<CellRect> greedy(const Mask& obstacles, Mask& mask) {
+  obstacles.copy_to(mask);
   std::vector<CellRect> rects;
   for (int j = 0; j < mask.height(); ++j) {
-    for (int i = 0; i < mask.width(); ++i) {
-      if (!mask.get(i, j)) continue;
+    for (int i = mask.next_set(0, j); i < mask.width(); i = mask.next_set(i, j)) {
       CellRect r{i, j, mask.run_end(i, j), j + 1};
       while (r.j1 < mask.height() && mask.segment(r.i0, r.i1, r.j1)) ++r.j1;
       for (int y = r.j0; y < r.j1; ++y) {
         for (int x = r.i0; x < r.i1; ++x) mask.clear(x, y);
       }
       rects.push_back(r);
-      i = r.i1 - 1;
+      i = r.i1;
     }
   }
   return rects;
@@ -120,17 +145,22 @@ std::vector<CellRect> merge_obstacle_cells(const OccupancyGrid& grid, MergeMetho
       return row_runs(mask);
     case MergeMethod::kStackedRuns:
       return stacked_runs(mask);
-    case MergeMethod::kGreedy:
-      return greedy(mask);
+    case MergeMethod::kGreedy: {
+      Mask scratch(0, 0);
+      return greedy(mask, scratch);
+    }
     case MergeMethod::kBest:
       break;
   }
   const Mask columns = mask.transposed();
-  std::vector<CellRect> best = greedy(mask);
-  for (std::vector<CellRect> candidate :
-       {stacked_runs(mask), transposed(greedy(columns)), transposed(stacked_runs(columns))}) {
+  Mask scratch(0, 0);  // reused by both greedy passes
+  std::vector<CellRect> best = greedy(mask, scratch);
+  const auto keep_fewer = [&best](std::vector<CellRect> candidate) {
     if (candidate.size() < best.size()) best = std::move(candidate);
-  }
+  };
+  keep_fewer(stacked_runs(mask));
+  keep_fewer(transposed(greedy(columns, scratch)));
+  keep_fewer(transposed(stacked_runs(columns)));
   return best;
 }
 
