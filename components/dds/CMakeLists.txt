@@ -7,7 +7,8 @@ add_subdirectory(cyclonedds/types)
 #                        profiles (YAML), topic names, events, the backend port interfaces
 #   vtt::dds_fastdds     Fast DDS 2.9 backend (private: fastrtps + generated types)
 #   vtt::dds_cyclonedds  Cyclone DDS 0.10 backend (private: ddsc + generated types)
-#   vtt::dds             what nodes link: Participant, Writer<T>, Reader<T> on either vendor
+#   vtt::dds             what nodes link: Participant, Writer<T>, Reader<T> on either vendor;
+#                        serialize/deserialize (CDR bytes, transport/cdr.hpp); DdsGraph
 
 vtt_add_library(dds_transport
   SOURCES
@@ -37,6 +38,7 @@ vtt_add_library(dds_cyclonedds
   SOURCES
     cyclonedds/cyclonedds_domain.cpp
     cyclonedds/cyclonedds_endpoints.cpp
+    cyclonedds/cyclonedds_graph.cpp  # DdsGraph (transport/dds_graph.hpp): builtin topics
     cyclonedds/cyclonedds_participant.cpp
     cyclonedds/cyclonedds_qos.cpp
     cyclonedds/cyclonedds_reader_listener.cpp

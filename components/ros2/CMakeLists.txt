@@ -64,29 +64,19 @@ vtt_add_library(ros2_bag
   PUBLIC_LIBS vtt::ros2 vtt::ros2_mcap vtt::dds_transport
   PRIVATE_LIBS yaml-cpp)
 
-# vtt::ros2_graph: ros_discovery_info and /rosout for a node (needs the DDS transport).
+# vtt::ros2_graph: ros_discovery_info and /rosout for a node, and the ROS 2 view of the DDS graph.
 if(TARGET vtt::dds)
   vtt_add_library(ros2_graph
     SOURCES
       graph/node_graph.cpp
       graph/rosout_log.cpp
-    PUBLIC_LIBS vtt::dds vtt::ros2 vtt::config)
-endif()
-
-# vtt::ros2_discovery: the DDS graph through Cyclone's builtin topics, and its ROS 2 view.
-if(TARGET vtt::dds_cyclonedds)
-  vtt_add_library(ros2_discovery
-    SOURCES
-      graph/dds_graph.cpp
       graph/ros_graph.cpp
-    PUBLIC_LIBS vtt::dds_transport vtt::messages
-    PRIVATE_LIBS vtt::dds_cyclonedds CycloneDDS::ddsc)
+    PUBLIC_LIBS vtt::dds vtt::ros2 vtt::config)
 endif()
 
 # vtt::ros2_bridge: readers/writers chosen by ROS type name, carrying CDR bytes (bag, vtt_ros).
 if(TARGET vtt::dds)
   vtt_add_library(ros2_bridge
     SOURCES bridge/raw_endpoints.cpp
-    PUBLIC_LIBS vtt::dds
-    PRIVATE_LIBS vtt::dds_fastdds_types)
+    PUBLIC_LIBS vtt::dds)
 endif()

@@ -1,5 +1,5 @@
 # vtt_bag: rosbag2-style MCAP recorder, player and summary (info).
-if(TARGET vtt::ros2_discovery AND TARGET vtt::ros2_bridge)
+if(TARGET vtt::ros2_graph AND TARGET vtt::ros2_bridge)
   vtt_add_executable(vtt_bag
     SOURCES
       main.cpp
@@ -7,6 +7,6 @@ if(TARGET vtt::ros2_discovery AND TARGET vtt::ros2_bridge)
       recorder.cpp
       player.cpp
       signals.cpp
-    LIBS vtt::ros2_bag vtt::ros2_discovery vtt::ros2_bridge vtt::ros2_graph)
+    LIBS vtt::ros2_bag vtt::ros2_bridge vtt::ros2_graph)
   target_include_directories(vtt_bag PRIVATE ${PROJECT_SOURCE_DIR})
 endif()

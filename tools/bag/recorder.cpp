@@ -9,9 +9,9 @@
 #include <set>
 #include <thread>
 
+#include "dds/transport/dds_graph.hpp"
 #include "ros2/bag/rosbag2_writer.hpp"
 #include "ros2/bridge/raw_endpoints.hpp"
-#include "ros2/graph/dds_graph.hpp"
 #include "ros2/graph/node_graph.hpp"
 #include "ros2/graph/ros_graph.hpp"
 #include "tools/bag/signals.hpp"
@@ -115,7 +115,7 @@ class Recorder {
   RecordOptions options_;
   dds::Participant participant_;
   ros2::NodeGraph node_;
-  ros2::DdsGraph graph_;
+  dds::DdsGraph graph_;
   ros2::Rosbag2Writer bag_;
   std::map<std::string, std::unique_ptr<ros2::RawReader>> readers_;
   std::set<std::string> warned_;

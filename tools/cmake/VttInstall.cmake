@@ -18,7 +18,7 @@ include(CMakePackageConfigHelpers)
 # (the nodes are installed as programs) and the libraries under tools/ (parts of the programs).
 set(_vtt_public_libraries
   core planning tracking plant closed_loop config scenario messages dds_transport dds
-  ros2 ros2_mcap ros2_bag ros2_graph ros2_discovery ros2_bridge)
+  ros2 ros2_mcap ros2_bag ros2_graph ros2_bridge)
 set(_vtt_public_header_dirs
   core config scenario dds/messages dds/transport ros2)
 # (vtt_plant_exe is the target of the program vtt_plant.)

@@ -23,7 +23,7 @@ GraphSession::GraphSession(const dds::ParticipantOptions& options)
 }
 
 ros2::RosGraph GraphSession::view() const {
-  const ros2::GraphSnapshot snapshot = graph_.snapshot();
+  const dds::GraphSnapshot snapshot = graph_.snapshot();
   std::vector<msg::ParticipantEntitiesInfo> infos;
   {
     const std::lock_guard lock(mutex_);
@@ -34,7 +34,7 @@ ros2::RosGraph GraphSession::view() const {
   return ros2::make_ros_graph(snapshot, infos);
 }
 
-dds::QosProfile adapt_to_offers(const std::vector<ros2::DiscoveredEndpoint>& writers) {
+dds::QosProfile adapt_to_offers(const std::vector<dds::DiscoveredEndpoint>& writers) {
   dds::QosProfile q;  // ROS 2 default: KEEP_LAST 10, RELIABLE, VOLATILE
   if (writers.empty()) {
     return q;

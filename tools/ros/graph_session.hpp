@@ -9,8 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include "dds/transport/dds_graph.hpp"
 #include "dds/transport/participant.hpp"
-#include "ros2/graph/dds_graph.hpp"
 #include "ros2/graph/ros_graph.hpp"
 
 namespace vtt::ros_cli {
@@ -36,13 +36,13 @@ class GraphSession {
     return discover(spin, [](const ros2::RosGraph&) { return false; });
   }
   ros2::RosGraph view() const;
-  ros2::GraphSnapshot snapshot() const { return graph_.snapshot(); }
+  dds::GraphSnapshot snapshot() const { return graph_.snapshot(); }
 
   dds::Participant& participant() { return participant_; }
 
  private:
   dds::Participant participant_;
-  ros2::DdsGraph graph_;
+  dds::DdsGraph graph_;
   mutable std::mutex mutex_;
   std::map<dds::Guid, msg::ParticipantEntitiesInfo> infos_;
   dds::Reader<msg::ParticipantEntitiesInfo> discovery_;
@@ -50,7 +50,7 @@ class GraphSession {
 
 /// The QoS ros2cli and rosbag2 request for a topic: RELIABLE only if every publisher offers it,
 /// TRANSIENT_LOCAL only if every publisher offers it (so all of them match), default otherwise.
-dds::QosProfile adapt_to_offers(const std::vector<ros2::DiscoveredEndpoint>& writers);
+dds::QosProfile adapt_to_offers(const std::vector<dds::DiscoveredEndpoint>& writers);
 
 /// "/vtt/tube" or "vtt/tube" -> "rt/vtt/tube". Throws std::invalid_argument for a bad name.
 std::string dds_topic_of(const std::string& ros_topic);

@@ -30,7 +30,7 @@ using Clock = std::chrono::steady_clock;
 struct TopicTarget {
   std::string dds_topic;
   std::string type;
-  std::vector<ros2::DiscoveredEndpoint> writers;
+  std::vector<dds::DiscoveredEndpoint> writers;
 };
 
 // `seconds` after the command began; never for 0.

@@ -5,7 +5,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "dds/fastdds/types/cdr.hpp"
+#include "dds/transport/cdr.hpp"
 #include "dds/transport/message_types.hpp"
 
 namespace vtt::ros2 {
@@ -26,6 +26,10 @@ struct RawWriter::Port {
 
 namespace {
 
+// One encoding whatever the participant's vendor, so a recording does not depend on it: Fast
+// DDS's, without the tail padding Cyclone adds (as rosbag2 records an rmw_fastrtps publisher).
+constexpr dds::Vendor kEncoding = dds::Vendor::kFastDds;
+
 template <class T>
 struct TypedReader final : RawReader::Port {
   TypedReader(dds::Participant& p, std::string_view topic, const dds::QosProfile& qos,
@@ -33,8 +37,7 @@ struct TypedReader final : RawReader::Port {
       : reader(p.create_reader<T>(
             topic, qos,
             [cb = std::move(on_sample)](const T& sample, const dds::SampleInfo& info) {
-              const auto cdr = dds::fastdds::serialize(sample);
-              cb(cdr, info);
+              cb(dds::serialize(sample, kEncoding), info);
             },
             {}, naming)) {}
   dds::Guid guid() const override { return reader.guid(); }
@@ -49,7 +52,7 @@ struct TypedWriter final : RawWriter::Port {
               dds::TopicNaming naming)
       : writer(p.create_writer<T>(topic, qos, {}, naming)) {}
   void write(std::span<const std::uint8_t> cdr) override {
-    writer.write(dds::fastdds::deserialize<T>(cdr));
+    writer.write(dds::deserialize<T>(cdr, kEncoding));
   }
   dds::Guid guid() const override { return writer.guid(); }
   std::int32_t matched_count() const override { return writer.matched_count(); }

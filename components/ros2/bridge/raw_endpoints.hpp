@@ -2,8 +2,8 @@
 /// Readers and writers chosen by ROS type name at run time, carrying serialized CDR (with its
 /// 4-byte header) instead of structs: what a recorder, a player and an echo tool need. They sit on
 /// the typed transport (Reader<T>/Writer<T> for every type in dds/transport/message_types.hpp):
-/// a received sample is serialized again by the Fast DDS type support, which gives the wire bytes
-/// exactly (XCDR1 of @final types is canonical; both vendors produce identical bytes).
+/// a received sample is serialized again (dds/transport/cdr.hpp, Fast DDS's encoding on either
+/// vendor), which gives the wire bytes exactly (XCDR1 of @final types is canonical).
 /// Samples failing vtt's edge validation are dropped by the typed reader, as for any node.
 #include <cstdint>
 #include <functional>

@@ -1,6 +1,8 @@
 #include "ros2/graph/ros_graph.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <string>
 
 namespace vtt::ros2 {
 namespace {
@@ -14,6 +16,24 @@ dds::Guid guid_of(const msg::Gid& gid) {
 bool contains(const std::vector<msg::Gid>& list, const dds::Guid& guid) {
   return std::any_of(list.begin(), list.end(),
                      [&](const msg::Gid& g) { return guid_of(g) == guid; });
+}
+
+// The value of `key` in ROS 2's "k1=v1;k2=v2;" USER_DATA, if present.
+std::optional<std::string> user_data_value(const std::string& user_data, const std::string& key) {
+  std::size_t at = 0;
+  while (at < user_data.size()) {
+    const auto end = user_data.find(';', at);
+    const std::string item = user_data.substr(at, end == std::string::npos ? end : end - at);
+    const auto eq = item.find('=');
+    if (eq != std::string::npos && item.substr(0, eq) == key) {
+      return item.substr(eq + 1);
+    }
+    if (end == std::string::npos) {
+      break;
+    }
+    at = end + 1;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -70,14 +90,14 @@ bool is_hidden_name(std::string_view name) {
   return name.starts_with("_") || name.find("/_") != std::string_view::npos;
 }
 
-RosGraph make_ros_graph(const GraphSnapshot& snapshot,
+RosGraph make_ros_graph(const dds::GraphSnapshot& snapshot,
                         const std::vector<msg::ParticipantEntitiesInfo>& infos) {
   RosGraph graph;
   for (const auto& info : infos) {
     const dds::Guid participant = guid_of(info.gid);
     const auto alive =
         std::find_if(snapshot.participants.begin(), snapshot.participants.end(),
-                     [&](const DiscoveredParticipant& p) { return p.guid == participant; });
+                     [&](const dds::DiscoveredParticipant& p) { return p.guid == participant; });
     if (alive == snapshot.participants.end()) {
       continue;
     }

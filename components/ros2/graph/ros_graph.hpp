@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "dds/messages/standard.hpp"
-#include "ros2/graph/dds_graph.hpp"
+#include "dds/transport/dds_graph.hpp"
 
 namespace vtt::ros2 {
 
@@ -58,7 +58,7 @@ bool is_hidden_name(std::string_view name);
 
 /// Builds the ROS view; `infos` are the latest ros_discovery_info samples (any order; entries of
 /// participants not in `snapshot` are ignored, as rmw drops a participant's info with it).
-RosGraph make_ros_graph(const GraphSnapshot& snapshot,
+RosGraph make_ros_graph(const dds::GraphSnapshot& snapshot,
                         const std::vector<msg::ParticipantEntitiesInfo>& infos);
 
 }  // namespace vtt::ros2

@@ -1,7 +1,5 @@
 // Cyclone's builtin-topic readers keep one sample per discovered entity; a read (not take) of
 // all samples with instance state ALIVE is the current graph.
-#include "ros2/graph/dds_graph.hpp"
-
 #include <dds/dds.h>
 
 #include <algorithm>
@@ -12,43 +10,43 @@
 #include <vector>
 
 #include "dds/cyclonedds/cyclonedds_domain.hpp"
+#include "dds/transport/dds_graph.hpp"
 
-namespace vtt::ros2 {
+namespace vtt::dds {
 namespace {
 
 constexpr int kMaxSamples = 8192;
 
-dds::Guid to_guid(const dds_guid_t& g) {
-  dds::Guid out{};
+Guid to_guid(const dds_guid_t& g) {
+  Guid out{};
   std::memcpy(out.data(), g.v, out.size());
   return out;
 }
 
-dds::OptionalDuration duration(dds_duration_t d) {
+OptionalDuration duration(dds_duration_t d) {
   if (d == DDS_INFINITY || d < 0) {
     return std::nullopt;
   }
   return std::chrono::nanoseconds(d);
 }
 
-dds::QosProfile profile(const dds_qos_t* qos) {
-  dds::QosProfile q;
+QosProfile profile(const dds_qos_t* qos) {
+  QosProfile q;
   dds_reliability_kind_t reliability = DDS_RELIABILITY_BEST_EFFORT;
   dds_duration_t blocking = 0;
   if (dds_qget_reliability(qos, &reliability, &blocking)) {
-    q.reliability = reliability == DDS_RELIABILITY_RELIABLE ? dds::Reliability::kReliable
-                                                            : dds::Reliability::kBestEffort;
+    q.reliability =
+        reliability == DDS_RELIABILITY_RELIABLE ? Reliability::kReliable : Reliability::kBestEffort;
   }
   dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
   if (dds_qget_durability(qos, &durability)) {
-    q.durability = durability == DDS_DURABILITY_VOLATILE ? dds::Durability::kVolatile
-                                                         : dds::Durability::kTransientLocal;
+    q.durability =
+        durability == DDS_DURABILITY_VOLATILE ? Durability::kVolatile : Durability::kTransientLocal;
   }
   dds_history_kind_t history = DDS_HISTORY_KEEP_LAST;
   int32_t depth = 1;
   if (dds_qget_history(qos, &history, &depth)) {
-    q.history =
-        history == DDS_HISTORY_KEEP_ALL ? dds::HistoryKind::kKeepAll : dds::HistoryKind::kKeepLast;
+    q.history = history == DDS_HISTORY_KEEP_ALL ? HistoryKind::kKeepAll : HistoryKind::kKeepLast;
     q.history_depth = std::max(depth, 1);
   }
   dds_duration_t d = DDS_INFINITY;
@@ -58,8 +56,8 @@ dds::QosProfile profile(const dds_qos_t* qos) {
   dds_liveliness_kind_t liveliness = DDS_LIVELINESS_AUTOMATIC;
   d = DDS_INFINITY;
   if (dds_qget_liveliness(qos, &liveliness, &d)) {
-    q.liveliness = liveliness == DDS_LIVELINESS_MANUAL_BY_TOPIC ? dds::Liveliness::kManualByTopic
-                                                                : dds::Liveliness::kAutomatic;
+    q.liveliness = liveliness == DDS_LIVELINESS_MANUAL_BY_TOPIC ? Liveliness::kManualByTopic
+                                                                : Liveliness::kAutomatic;
     q.liveliness_lease = duration(d);
   }
   return q;
@@ -98,7 +96,7 @@ void read_alive(dds_entity_t reader, Each each) {
 }  // namespace
 
 struct DdsGraph::Impl {
-  explicit Impl(const dds::ParticipantOptions& options)
+  explicit Impl(const ParticipantOptions& options)
       : domain(options.domain_id, cyclone_config(options)) {
     participant = dds_create_participant(domain.id(), nullptr, nullptr);
     if (participant < 0) {
@@ -125,42 +123,41 @@ struct DdsGraph::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  static std::string cyclone_config(dds::ParticipantOptions options) {
-    options.vendor = dds::Vendor::kCycloneDds;
-    return dds::resolved_config_file(options);
+  static std::string cyclone_config(ParticipantOptions options) {
+    options.vendor = Vendor::kCycloneDds;
+    return resolved_config_file(options);
   }
-  bool is_ignored(const dds::Guid& g) const {
+  bool is_ignored(const Guid& g) const {
     return std::find(ignored.begin(), ignored.end(), g) != ignored.end();
   }
 
-  dds::cyclonedds::CycloneDdsDomain domain;
+  cyclonedds::CycloneDdsDomain domain;
   dds_entity_t participant = 0;
   dds_entity_t participants = 0;
   dds_entity_t publications = 0;
   dds_entity_t subscriptions = 0;
-  dds::Guid self{};
+  Guid self{};
   mutable std::mutex mutex;
-  std::vector<dds::Guid> ignored;
+  std::vector<Guid> ignored;
 };
 
-DdsGraph::DdsGraph(const dds::ParticipantOptions& options)
-    : impl_(std::make_unique<Impl>(options)) {}
+DdsGraph::DdsGraph(const ParticipantOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 
 DdsGraph::~DdsGraph() = default;
 
-void DdsGraph::ignore(const dds::Guid& participant) {
+void DdsGraph::ignore(const Guid& participant) {
   const std::lock_guard lock(impl_->mutex);
   impl_->ignored.push_back(participant);
 }
 
-dds::Guid DdsGraph::guid() const { return impl_->self; }
+Guid DdsGraph::guid() const { return impl_->self; }
 
 GraphSnapshot DdsGraph::snapshot() const {
   const std::lock_guard lock(impl_->mutex);
   GraphSnapshot out;
   read_alive<dds_builtintopic_participant_t>(
       impl_->participants, [&](const dds_builtintopic_participant_t& p) {
-        const dds::Guid guid = to_guid(p.key);
+        const Guid guid = to_guid(p.key);
         if (impl_->is_ignored(guid)) {
           return;
         }
@@ -176,7 +173,7 @@ GraphSnapshot DdsGraph::snapshot() const {
     read_alive<dds_builtintopic_endpoint_t>(
         writers ? impl_->publications : impl_->subscriptions,
         [&](const dds_builtintopic_endpoint_t& e) {
-          const dds::Guid participant = to_guid(e.participant_key);
+          const Guid participant = to_guid(e.participant_key);
           if (impl_->is_ignored(participant)) {
             return;
           }
@@ -188,21 +185,4 @@ GraphSnapshot DdsGraph::snapshot() const {
   return out;
 }
 
-std::optional<std::string> user_data_value(const std::string& user_data, const std::string& key) {
-  std::size_t at = 0;
-  while (at < user_data.size()) {
-    const auto end = user_data.find(';', at);
-    const std::string item = user_data.substr(at, end == std::string::npos ? end : end - at);
-    const auto eq = item.find('=');
-    if (eq != std::string::npos && item.substr(0, eq) == key) {
-      return item.substr(eq + 1);
-    }
-    if (end == std::string::npos) {
-      break;
-    }
-    at = end + 1;
-  }
-  return std::nullopt;
-}
-
-}  // namespace vtt::ros2
+}  // namespace vtt::dds

@@ -1,9 +1,9 @@
 #pragma once
 /// The DDS graph as any DDS participant discovers it (the builtin DCPSParticipant,
 /// DCPSPublication and DCPSSubscription topics), read through a Cyclone DDS participant of its
-/// own. It sees every vendor's participants on the domain, as ROS 2's rmw layers do.
+/// own (implemented in the Cyclone backend, cyclonedds/cyclonedds_graph.cpp). It sees every
+/// vendor's participants on the domain, as ROS 2's rmw layers do.
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,23 +11,23 @@
 #include "dds/transport/participant_options.hpp"
 #include "dds/transport/qos_profile.hpp"
 
-namespace vtt::ros2 {
+namespace vtt::dds {
 
 struct DiscoveredParticipant {
-  dds::Guid guid{};
+  Guid guid{};
   std::string name;       ///< participant (entity) name, if it sent one
   std::string user_data;  ///< "enclave=/;" for ROS 2 participants
 };
 
 struct DiscoveredEndpoint {
-  dds::Guid guid{};
-  dds::Guid participant{};
+  Guid guid{};
+  Guid participant{};
   bool is_writer = false;
   std::string dds_topic;  ///< "rt/vtt/tube"
   std::string dds_type;   ///< "vtt_msgs::msg::dds_::Tube_"
   /// Offered (writer) or requested (reader) QoS. History is not discovered: history_depth is
   /// whatever the remote vendor reports, so do not rely on it.
-  dds::QosProfile qos;
+  QosProfile qos;
   std::string user_data;  ///< "typehash=RIHS01_...;" for ROS 2 (Iron+) endpoints
 };
 
@@ -42,23 +42,20 @@ class DdsGraph {
   /// "{vendor}" = "cyclonedds" (so one setting serves a process on either vendor). Participants
   /// in `ignore` (and this one) are left out of snapshots. Throws std::runtime_error when Cyclone
   /// refuses the domain or its configuration.
-  explicit DdsGraph(const dds::ParticipantOptions& options);
+  explicit DdsGraph(const ParticipantOptions& options);
   ~DdsGraph();
   DdsGraph(const DdsGraph&) = delete;
   DdsGraph& operator=(const DdsGraph&) = delete;
 
   /// Leaves the participant with this GUID (e.g. the tool's own transport participant) out.
-  void ignore(const dds::Guid& participant);
+  void ignore(const Guid& participant);
   /// The alive participants and endpoints discovered so far.
   GraphSnapshot snapshot() const;
-  dds::Guid guid() const;
+  Guid guid() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-/// The value of `key` in ROS 2's "k1=v1;k2=v2;" USER_DATA, if present.
-std::optional<std::string> user_data_value(const std::string& user_data, const std::string& key);
-
-}  // namespace vtt::ros2
+}  // namespace vtt::dds
