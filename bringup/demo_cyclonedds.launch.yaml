@@ -20,13 +20,13 @@ launch:
       exec: vtt_tracker
       name: tracker
       args: "--scenario $(var scenario)"
-      param: [{from: $(var cfg)/tracker.yaml}]
+      param: [{from: $(var cfg)/timing.yaml}, {from: $(var cfg)/tracker.yaml}]
       on_exit: shutdown
       dds: cyclonedds
   - node:
       exec: vtt_plant
       name: plant
       args: "--scenario $(var scenario)"
-      param: [{from: $(var cfg)/plant.yaml}, {name: seed, value: $(var seed)}]
+      param: [{from: $(var cfg)/timing.yaml}, {from: $(var cfg)/plant.yaml}, {name: seed, value: $(var seed)}]
       on_exit: shutdown
       dds: cyclonedds

@@ -1,5 +1,5 @@
 # Parameters of the plant process (vtt_plant --help lists them all). ROS 2 parameter file:
-#   vtt_plant --ros-args --params-file config/plant.yaml
+#   vtt_plant --ros-args --params-file config/timing.yaml --params-file config/plant.yaml
 # Relative paths are relative to this file's folder.
 /**/plant:  # every node named plant, in any namespace (-r __ns:=/robot1 -> /robot1/plant)
   ros__parameters:
@@ -7,15 +7,9 @@
     qos_file: qos/vtt.yaml
     frame_id: map
     seed: 1                        # disturbance, sensor offsets, the true start in the initial box
-    pose_period_s: 0.02            # pose enclosure at 50 Hz (the tracker's control period)
     ground_truth_period_s: 0.01    # debug topic for tests and Figure 6
     status_period_s: 0.2
-    # Requested deadline on /vtt/cmd: a miss while moving brakes at once. Not shorter than the
-    # deadline the tracker offers (its control period, else DDS does not match them); 4 control
-    # periods: three late or lost commands in a row are tolerated (the command in force is
-    # validated up to its horizon, 5 periods), a silent tracker stops the robot before that.
-    # Checked at start-up: not shorter than pose_period_s (one command comes per pose).
-    command_deadline_s: 0.08
+    # Timing shared with the tracker (pose_period_s, command_deadline_s): config/timing.yaml.
     max_command_horizon_s: 0.5
     max_command_lead_s: 0.5
     # The worst case by default: the actuation disturbance is always at the bounds, held for a

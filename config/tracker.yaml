@@ -1,5 +1,5 @@
 # Parameters of the tracker process (vtt_tracker --help lists them all). ROS 2 parameter file:
-#   vtt_tracker --ros-args --params-file config/tracker.yaml
+#   vtt_tracker --ros-args --params-file config/timing.yaml --params-file config/tracker.yaml
 # Relative paths are relative to this file's folder. The values are those of the closed-loop
 # test (tests/unit/core/tracking) and of the benchmark (BENCHMARKS.md, vtt_bench_tracker).
 /**/tracker:  # every node named tracker, in any namespace (-r __ns:=/robot1 -> /robot1/tracker)
@@ -7,22 +7,18 @@
     scenario_file: scenarios/reference.yaml  # control and disturbance bounds
     qos_file: qos/vtt.yaml                   # profiles "tube", "pose", "command", "markers", "status"
     frame_id: map
-    pose_period_s: 0.02        # the plant's pose period
-    # Requested deadline on /vtt/pose: twice the pose period. Equal to the period it was missed
-    # all the time (Fast DDS reports ~0.9 ms early; a pose 1 ms late is normal on a loaded
-    # machine). QoS rule: not shorter than the deadline the plant offers (its pose period).
+    # Requested deadline on /vtt/pose: twice the pose period (config/timing.yaml). Equal to the
+    # period it was missed all the time (Fast DDS reports ~0.9 ms early; a pose 1 ms late is
+    # normal on a loaded machine). Not shorter than the plant's pose period, else the QoS cannot
+    # match.
     pose_deadline_s: 0.04
     pose_timeout_s: 0.1        # no pose for this long: stop commanding (the plant brakes)
     min_lead_s: 0.002          # never start a command earlier than now + this
     status_period_s: 0.2
     max_run_time_s: 0.0        # 0: until SIGINT/SIGTERM
-    # Control: one command per pose, starting one control period after it (the current command
-    # keeps running while the next is computed and sent); valid for horizon_s, then the plant
-    # brakes, so a command validated up to its horizon end keeps the robot in the tube forever.
-    # Also the deadline offered on /vtt/cmd: one command per pose, so not shorter than the pose
-    # period (checked at start-up, as pose_deadline_s >= pose_period_s; the plant checks its
-    # command_deadline_s >= its pose_period_s).
-    control_period_s: 0.02
+    # Timing shared with the plant (control_period_s, pose_period_s): config/timing.yaml.
+    # A command is valid for horizon_s, then the plant brakes, so a command validated up to its
+    # horizon end keeps the robot in the tube forever.
     horizon_s: 0.1
     shorter_horizons_s: [0.06, 0.04]   # fallback level 1
     stop_horizon_s: 0.04               # fallback level 3: the validated stop

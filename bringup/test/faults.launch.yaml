@@ -28,7 +28,7 @@ launch:
       exec: vtt_tracker
       name: tracker
       args: "--scenario $(var scenario)"
-      param: [{from: $(var cfg)/tracker.yaml}]
+      param: [{from: $(var cfg)/timing.yaml}, {from: $(var cfg)/tracker.yaml}]
       respawn: $(var respawn_tracker)
       respawn_delay: $(var respawn_delay)
       dds: $(var tracker_dds)
@@ -36,7 +36,7 @@ launch:
       exec: vtt_plant
       name: plant
       args: "--scenario $(var scenario)"
-      param: [{from: $(var cfg)/plant.yaml}, {name: seed, value: $(var seed)}]
+      param: [{from: $(var cfg)/timing.yaml}, {from: $(var cfg)/plant.yaml}, {name: seed, value: $(var seed)}]
       if: $(var plant)
       on_exit: shutdown
       dds: $(var plant_dds)

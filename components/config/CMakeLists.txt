@@ -22,6 +22,7 @@ vtt_add_library(config
     run_main.cpp
     scalar_text.cpp
     share_dir.cpp
+    shared_timing.cpp
     spelling.cpp
     yaml_loader.cpp
   PUBLIC_LIBS yaml-cpp)

@@ -7,6 +7,7 @@
 #include "config/argument_error.hpp"
 #include "config/node_parameters.hpp"
 #include "config/share_dir.hpp"
+#include "config/shared_timing.hpp"
 #include "dds/transport/command_line.hpp"
 
 namespace vtt::node {
@@ -53,10 +54,13 @@ std::optional<NodeCommandLine> read_node_command_line(int argc, char** argv,
     throw config::ArgumentError(0, "", e.what());
   }
   if (args.size() > 1) throw config::ArgumentError(1, args[1], "unknown option");
-  // Without a parameter file the node runs on its shipped one (config/<node>.yaml): the shipped
-  // values are the defaults. With one, that file is the whole configuration.
-  if (ros.params_files.empty())
+  // Without a parameter file the node runs on its shipped ones (config/timing.yaml, then
+  // config/<node>.yaml): the shipped values are the defaults. With one, the given files are the
+  // whole configuration.
+  if (ros.params_files.empty()) {
+    ros.params_files.push_back(config::shipped_timing_file());
     ros.params_files.push_back(config::shipped_parameter_file(default_name));
+  }
   config::NodeIdentity identity(default_name, "/", ros);
   participant.node_name = identity.name();
   participant.node_namespace = identity.name_space();

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "config/parameter_set.hpp"
+#include "config/shared_timing.hpp"
 #include "core/plant/disturbance_source.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/tracking/tube_cover.hpp"
@@ -27,12 +28,13 @@ struct PlantSettings {
   /// The true initial state; unset: drawn uniformly (seeded) inside the scenario's initial box.
   std::optional<Eigen::Vector3d> initial_state;
   config::SourceLocation initial_state_where;  ///< where initial_state was set (for errors)
-  double pose_period_s = 0.02;                 ///< pose enclosure rate (also the offered deadline)
-  double ground_truth_period_s = 0.01;         ///< ground-truth rate (debug topic)
-  double status_period_s = 0.2;                ///< status rate (and on every event)
+  double pose_period_s =
+      config::SharedTiming{}.pose_period_s;  ///< pose enclosure rate (also the offered deadline)
+  double ground_truth_period_s = 0.01;       ///< ground-truth rate (debug topic)
+  double status_period_s = 0.2;              ///< status rate (and on every event)
   /// Requested deadline on /vtt/cmd [s]: a miss while moving brakes at once. Must not be shorter
   /// than the deadline the tracker's writer offers (DDS would not match them).
-  double command_deadline_s = 0.08;
+  double command_deadline_s = config::SharedTiming{}.command_deadline_s;
   double max_command_horizon_s = 0.5;  ///< longer horizons are refused
   double max_command_lead_s = 0.5;     ///< commands starting later than this are refused
   double disturbance_switch_period_s = 0.005;

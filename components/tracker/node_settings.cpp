@@ -79,6 +79,7 @@ S defaults() {
   S s;
   s.tracker.uncertain_prefix = true;
   s.tracker.unknown_command_s = 1.0;
+  s.tracker.control_period_s = config::SharedTiming{}.control_period_s;
   return s;
 }
 

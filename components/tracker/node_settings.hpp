@@ -6,6 +6,7 @@
 #include <string>
 
 #include "config/parameter_set.hpp"
+#include "config/shared_timing.hpp"
 #include "core/tracking/tracker_settings.hpp"
 
 namespace vtt::tracker_node {
@@ -14,7 +15,7 @@ struct NodeSettings {
   std::string scenario_file;  ///< bounds of the controls and disturbances
   std::string qos_file;
   std::string frame_id = "map";
-  double pose_period_s = 0.02;  ///< the plant's pose period [s]
+  double pose_period_s = config::SharedTiming{}.pose_period_s;  ///< the plant's [s]
   /// Requested deadline on /vtt/pose [s], >= pose_period_s (default: twice it), so that a pose
   /// a little late (or a vendor that reports ~1 ms early, as Fast DDS does) is not a miss.
   double pose_deadline_s = 0.04;

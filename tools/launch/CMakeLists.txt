@@ -15,7 +15,9 @@ vtt_add_library(launcher
     signal_pipe.cpp
     substitution.cpp
     supervisor.cpp
+    timing_check.cpp
     value_reader.cpp
+  PUBLIC_LIBS vtt::config
   PRIVATE_LIBS yaml-cpp)
 # Headers live here, not under components/, and are included as "launch/...".
 target_include_directories(vtt_launcher PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/tools>)

@@ -16,6 +16,7 @@
 #include "launch/launch_parser.hpp"
 #include "launch/output_sink.hpp"
 #include "launch/supervisor.hpp"
+#include "launch/timing_check.hpp"
 
 namespace {
 
@@ -92,6 +93,7 @@ int run(const vtt::launch::LaunchOptions& options) {
   dirs.push_back(env_or("VTT_EXEC_PATH", ""));
   const vtt::launch::ExecResolver resolver(dirs, self, env_or("PATH", ""));
   std::vector<vtt::launch::NodeSpec> specs = resolve_nodes(desc, resolver);
+  vtt::launch::check_shared_timing(specs);
   if (options.dry_run) {
     for (const auto& [name, value] : desc.args) {
       std::cout << "# " << name << " = " << value << "\n";

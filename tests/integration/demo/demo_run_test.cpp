@@ -49,7 +49,8 @@ std::string tail(const std::string& text, std::size_t n = 60) {
 
 /// A parameter of the plant in the bringup's parameter file, in ms.
 double plant_parameter_ms(const std::string& name) {
-  return 1e3 * config::load_node_parameters({kSource + "/config/plant.yaml"}, "/plant")
+  return 1e3 * config::load_node_parameters(
+                   {kSource + "/config/timing.yaml", kSource + "/config/plant.yaml"}, "/plant")
                    .required<double>(name);
 }
 

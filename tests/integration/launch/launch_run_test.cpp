@@ -70,9 +70,14 @@ TEST_F(LaunchTest, DryRunOfTwoRobotsPutsEachIncludeInItsNamespace) {
     }
     const std::string ns = m[2].str() < "4" ? "/robot1" : "/robot2";
     EXPECT_EQ(m[4].str(), bin + "vtt_" + m[1].str()) << l;
-    EXPECT_NE(l.find(scenario + m[3].str() + " --ros-args -r __node:=" + m[1].str() + " -r __ns:=" +
-                     ns + " --params-file " + VTT_SOURCE_DIR + "/config/" + m[1].str() + ".yaml"),
-              std::string::npos)
+    // The tracker and the plant read the shared timing first (config/timing.yaml).
+    const std::string timing = m[1].str() == "planner" ? std::string()
+                                                       : std::string(" --params-file ") +
+                                                             VTT_SOURCE_DIR + "/config/timing.yaml";
+    EXPECT_NE(
+        l.find(scenario + m[3].str() + " --ros-args -r __node:=" + m[1].str() + " -r __ns:=" + ns +
+               timing + " --params-file " + VTT_SOURCE_DIR + "/config/" + m[1].str() + ".yaml"),
+        std::string::npos)
         << l;
     seen.push_back(m[1].str() + ns + " " + m[3].str());
     if (m[1].str() == "plant") {
