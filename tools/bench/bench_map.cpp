@@ -1,6 +1,8 @@
 // vtt_bench_map: maps in Nav2 map_server's format -> obstacle boxes, per map: cells, obstacle
 // cells, boxes per merge method, load and merge times (median of N runs) against two baselines
 // (one box per obstacle cell, and the naive per-cell build). See BENCHMARKS.md.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -30,8 +32,14 @@ cell by cell with the same interval edges), with the ratios boxes / obstacle cel
 merge CPU time / naive CPU time. steady_clock and the thread's CPU clock (immune to
 preemption on a shared machine), one thread.
 
+glibc's malloc is told (mallopt) to keep freed memory (no mmap for large blocks, no trimming),
+so that every repetition reuses warm pages and the figures do not depend on the order of the
+maps; --fresh-memory leaves malloc's defaults, and then fresh large buffers (the image, the
+grid) cost page faults, as they do in a process that loads its map once.
+
 options:
   --runs N     repetitions per measurement (default 21)
+  --fresh-memory  keep malloc's default thresholds (see above)
   --json       one JSON object per map, one per line
   -h, --help   this text
 )";
@@ -39,6 +47,7 @@ options:
 struct Options {
   int runs = 21;
   bool json = false;
+  bool fresh_memory = false;
   std::vector<std::string> maps;
 };
 
@@ -56,6 +65,8 @@ Options parse(int argc, char** argv) {
       std::exit(0);
     } else if (a == "--json") {
       o.json = true;
+    } else if (a == "--fresh-memory") {
+      o.fresh_memory = true;
     } else if (a == "--runs") {
       if (i + 1 >= argc) usage_error("missing value after --runs");
       o.runs = std::atoi(argv[++i]);
@@ -161,6 +172,7 @@ void bench(const std::string& path, const Options& o) {
               << ", \"height\": " << grid.height << ", \"cells\": " << cells
               << ", \"obstacle_cells\": " << obstacles << ", \"occupied\": " << occupied
               << ", \"unknown\": " << unknown << ", \"runs\": " << o.runs
+              << ", \"fresh_memory\": " << (o.fresh_memory ? "true" : "false")
               << ", \"load\": " << json(load) << ", \"naive_per_cell\": " << json(naive);
     for (std::size_t k = 0; k < boxes.size(); ++k) {
       std::cout << ", \"" << kMethods[k].name << "\": {\"boxes\": " << boxes[k]
@@ -191,6 +203,10 @@ void bench(const std::string& path, const Options& o) {
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
+  if (!o.fresh_memory) {
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  }
   try {
     for (const std::string& path : o.maps) bench(path, o);
   } catch (const vtt::config::ConfigError& e) {

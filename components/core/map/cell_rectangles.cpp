@@ -1,8 +1,10 @@
 #include "core/map/cell_rectangles.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 namespace vtt::map {
@@ -19,27 +21,53 @@ class Mask {
         height_(height),
         words_per_row_((static_cast<std::size_t>(width) + 63) / 64),
         words_(words_per_row_ * static_cast<std::size_t>(height), 0) {}
+  // The grid's obstacle cells, 8 at a time.
   static Mask of(const OccupancyGrid& grid) {
     Mask m(grid.width, grid.height);
-    std::size_t k = 0;
     for (int j = 0; j < grid.height; ++j) {
-      for (int i = 0; i < grid.width; ++i, ++k) {
-        if (is_obstacle(grid.cells[k])) m.set(i, j);
+      const std::int8_t* row = grid.cells.data() + m.cell_index(0, j);
+      for (std::size_t w = 0; w < m.words_per_row_; ++w) {
+        const std::size_t first = w * 64;
+        const std::size_t count = std::min<std::size_t>(64, m.cells_per_row() - first);
+        std::uint64_t bits = 0;
+        std::size_t b = 0;
+        for (; b + 8 <= count; b += 8) bits |= nonzero_bytes(row + first + b) << b;
+        for (; b < count; ++b) bits |= static_cast<std::uint64_t>(is_obstacle(row[first + b])) << b;
+        m.words_[m.row(j) + w] = bits;
       }
     }
     return m;
   }
+  // The transposed mask (row i = column i of this one), by 64 x 64 bit blocks.
   Mask transposed() const {
     Mask t(height_, width_);
-    for (int j = 0; j < height_; ++j) {
-      for (int i = next_set(0, j); i < width_; i = next_set(i + 1, j)) t.set(j, i);
+    std::uint64_t block[64];
+    for (std::size_t rb = 0; rb < t.words_per_row_; ++rb) {
+      for (std::size_t cw = 0; cw < words_per_row_; ++cw) {
+        for (std::size_t r = 0; r < 64; ++r) {
+          const std::size_t j = rb * 64 + r;
+          block[r] =
+              j < static_cast<std::size_t>(height_) ? words_[row(static_cast<int>(j)) + cw] : 0;
+        }
+        transpose64(block);
+        for (std::size_t c = 0; c < 64 && cw * 64 + c < cells_per_row(); ++c) {
+          t.words_[t.row(static_cast<int>(cw * 64 + c)) + rb] = block[c];
+        }
+      }
     }
     return t;
   }
   int width() const { return width_; }
   int height() const { return height_; }
-  void set(int i, int j) { word(i, j) |= bit(i); }
-  void clear(int i, int j) { word(i, j) &= ~bit(i); }
+  // Clears cells [i0, i1) of row j (0 <= i0 < i1 <= width), a word at a time.
+  void clear(int i0, int i1, int j) {
+    for (int w = i0 / 64; w * 64 < i1; ++w) {
+      const int lo = std::max(i0, w * 64) - w * 64;
+      const int hi = std::min(i1, w * 64 + 64) - w * 64;  // 1..64
+      const std::uint64_t upto = hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1;
+      words_[row(j) + static_cast<std::size_t>(w)] &= ~(upto & (~std::uint64_t{0} << lo));
+    }
+  }
   // This mask's cells copied into `other`, reusing its storage.
   void copy_to(Mask& other) const {
     other.width_ = width_;
@@ -55,9 +83,32 @@ class Mask {
   bool segment(int i0, int i1, int j) const { return run_end(i0, j) >= i1; }
 
  private:
-  static std::uint64_t bit(int i) { return std::uint64_t{1} << (static_cast<unsigned>(i) % 64); }
+  // Bit k set iff byte k of p[0..8) is non-zero (SWAR: the high bit of each byte of t says
+  // whether that byte is non-zero; the multiply gathers the 8 high bits into the top byte).
+  static std::uint64_t nonzero_bytes(const std::int8_t* p) {
+    static_assert(std::endian::native == std::endian::little, "byte k of the word = cell k");
+    std::uint64_t x = 0;
+    std::memcpy(&x, p, sizeof x);
+    constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+    const std::uint64_t t = (((x & kLow7) + kLow7) | x) & ~kLow7;
+    return ((t >> 7) * 0x0102040810204080ULL) >> 56;
+  }
+  // In place: bit c of a[r] becomes bit r of a[c] (Hacker's Delight's recursive block swap).
+  static void transpose64(std::uint64_t* a) {
+    std::uint64_t m = 0x00000000FFFFFFFFULL;
+    for (unsigned j = 32; j != 0; j >>= 1, m ^= (m << j)) {
+      for (unsigned k = 0; k < 64; k = ((k | j) + 1) & ~j) {
+        const std::uint64_t t = ((a[k] >> j) ^ a[k | j]) & m;
+        a[k] ^= t << j;
+        a[k | j] ^= t;
+      }
+    }
+  }
   std::size_t row(int j) const { return static_cast<std::size_t>(j) * words_per_row_; }
-  std::uint64_t& word(int i, int j) { return words_[row(j) + static_cast<std::size_t>(i) / 64]; }
+  std::size_t cells_per_row() const { return static_cast<std::size_t>(width_); }
+  std::size_t cell_index(int i, int j) const {
+    return static_cast<std::size_t>(j) * cells_per_row() + static_cast<std::size_t>(i);
+  }
   // First column >= i whose bit differs from the bits of `flip` (0: first set, ~0: first
   // clear), capped at the width.
   int find(int i, int j, std::uint64_t flip) const {
@@ -121,9 +172,7 @@ std::vector<CellRect> greedy(const Mask& obstacles, Mask& mask) {
     for (int i = mask.next_set(0, j); i < mask.width(); i = mask.next_set(i, j)) {
       CellRect r{i, j, mask.run_end(i, j), j + 1};
       while (r.j1 < mask.height() && mask.segment(r.i0, r.i1, r.j1)) ++r.j1;
-      for (int y = r.j0; y < r.j1; ++y) {
-        for (int x = r.i0; x < r.i1; ++x) mask.clear(x, y);
-      }
+      for (int y = r.j0; y < r.j1; ++y) mask.clear(r.i0, r.i1, y);
       rects.push_back(r);
       i = r.i1;
     }

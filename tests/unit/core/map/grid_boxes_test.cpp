@@ -126,11 +126,11 @@ TEST(MapBoxes, RandomGridsMatchCellByCell) {
   std::mt19937 rng(20261222);
   const double resolutions[] = {0.05, 0.1, 0.37, 1.0, 0.025};
   const double origins[] = {0.0, -10.0, -10.3, 3.7, 1e3 + 0.1};
-  std::uniform_int_distribution<int> side(1, 40);
+  std::uniform_int_distribution<int> side(1, 150);  // rows of several 64-bit words
   std::uniform_real_distribution<double> density(0.0, 1.0);
   std::uniform_int_distribution<int> pick(0, 4);
   long long total_cells = 0, total_obstacles = 0, total_boxes = 0, total_runs = 0;
-  for (int trial = 0; trial < 400; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     GridGeometry g;
     g.resolution = around(resolutions[pick(rng)]);
     g.origin_x = around(origins[pick(rng)]);
@@ -142,7 +142,8 @@ TEST(MapBoxes, RandomGridsMatchCellByCell) {
     for (int j = 0; j < grid.height; ++j) {
       for (int i = 0; i < grid.width; ++i) {
         const bool block = ((i / 5) + (j / 3)) % 2 == 0;
-        if (coin(rng) != block) set(grid, i, j, (i + j) % 3 == 0 ? kUnknown : kOccupied);
+        static constexpr std::int8_t kObstacleValues[] = {kOccupied, kUnknown, 1, 50, 99};
+        if (coin(rng) != block) set(grid, i, j, kObstacleValues[(i + 2 * j) % 5]);
       }
     }
     std::size_t counts[4] = {};

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace vtt::map {
 namespace {
@@ -11,6 +14,62 @@ namespace {
 float occupancy_ratio(int gray, bool negate) {
   const float n = static_cast<float>(gray) / 255.0F;
   return negate ? n : 1.0F - n;
+}
+
+// An independent oracle: the 256 gray levels through Eigen array expressions of the shape
+// map_server evaluates (float arrays against double thresholds, which Eigen 3.4 converts to
+// float), masks applied in its order (occupied, then free, then scale's in-between values).
+// (-Wfloat-conversion would flag that very conversion, which is what is being reproduced.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wfloat-conversion"
+std::vector<int> eigen_oracle(const OccupancyRule& rule) {
+  Eigen::ArrayXf n(256);
+  for (int g = 0; g < 256; ++g) n(g) = static_cast<float>(g);
+  n = n / 255.0F;
+  if (!rule.negate) n = 1.0F - n;
+  Eigen::ArrayXi result = Eigen::ArrayXi::Constant(256, -1);
+  result = (n >= rule.occupied_thresh).select(Eigen::ArrayXi::Constant(256, 100), result);
+  result = (n <= rule.free_thresh).select(Eigen::ArrayXi::Constant(256, 0), result);
+  if (rule.mode == MapMode::kScale) {
+    const Eigen::ArrayXf scaled =
+        ((n - rule.free_thresh) / (rule.occupied_thresh - rule.free_thresh)) * 100.0F;
+    const Eigen::ArrayXi rounded = scaled.round().cast<int>();
+    result = ((n > rule.free_thresh) && (n < rule.occupied_thresh)).select(rounded, result);
+  }
+  return {result.begin(), result.end()};
+}
+#pragma GCC diagnostic pop
+
+TEST(OccupancyRule, AgreesWithAnEigenOracleOfMapServersExpressions) {
+  const float n89 = 1.0F - 89.0F / 255.0F;
+  const double thresholds[] = {0.0,
+                               0.1,
+                               0.196,
+                               0.25,
+                               0.5,
+                               0.65,
+                               0.9,
+                               1.0,
+                               static_cast<double>(n89),
+                               std::nextafter(static_cast<double>(n89), 1.0)};
+  int compared = 0;
+  for (const MapMode mode : {MapMode::kTrinary, MapMode::kScale}) {
+    for (const bool negate : {false, true}) {
+      for (const double occupied : thresholds) {
+        for (const double free : thresholds) {
+          const OccupancyRule rule{mode, negate, occupied, free};
+          const std::vector<int> expected = eigen_oracle(rule);
+          for (int g = 0; g < 256; ++g) {
+            ASSERT_EQ(pixel_occupancy(rule, static_cast<std::uint8_t>(g)), expected[g])
+                << "gray " << g << " mode " << map_mode_name(mode) << " negate " << negate
+                << " occupied " << occupied << " free " << free;
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 2 * 2 * 10 * 10 * 256);
 }
 
 TEST(OccupancyRule, TrinaryBlackIsOccupiedWhiteFreeGreyUnknown) {
