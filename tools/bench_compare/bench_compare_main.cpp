@@ -222,6 +222,8 @@ struct Row {
   double level = 1.0;
   int runs = 0;
   int exit_runs = 0, position_exit_runs = 0, collision_runs = 0, goal_runs = 0, success_runs = 0;
+  int stopped_outside_goal = 0;   // stopped for the goal, the braked truth outside it
+  double outside_goal_max_m = 0;  // by how much, at most
   int safe_stop_runs = 0, halted_runs = 0, violation_runs = 0, timeout_runs = 0;
   std::uint64_t exit_points = 0, points = 0, rejected = 0;
   double time_median_s = -1, time_p95_s = -1, halt_median_s = -1, cpu_median_us = 0, cpu_p99_us = 0;
@@ -235,7 +237,7 @@ double quantile(std::vector<double>& v, double q) {
   return v[k];
 }
 
-Row summarise(const std::vector<bc::LoopResult>& rs) {
+Row summarise(const std::vector<bc::LoopResult>& rs, const vtt::StateBox& goal_box) {
   Row row;
   std::vector<double> times, halts, cpu;
   for (const bc::LoopResult& r : rs) {
@@ -258,6 +260,15 @@ Row summarise(const std::vector<bc::LoopResult>& rs) {
     row.rejected += r.rejected_commands;
     row.min_margin_m = std::min(row.min_margin_m, r.measured.min_position_margin);
     if (goal) times.push_back(r.arrival_time_s);
+    if (r.arrived && !r.final_in_goal) {
+      ++row.stopped_outside_goal;
+      const vtt::StateBox& g = goal_box;
+      for (int k = 0; k < 2; ++k) {
+        const double x = r.final_state[k];
+        row.outside_goal_max_m =
+            std::max({row.outside_goal_max_m, g(k).lower() - x, x - g(k).upper()});
+      }
+    }
     if (r.halted) halts.push_back(r.halt_time_s);
     cpu.insert(cpu.end(), r.cycle_cpu_us.begin(), r.cycle_cpu_us.end());
   }
@@ -286,7 +297,8 @@ TuneResult tune_pursuit(const Setup& s, const Options& o) {
       bc::PurePursuitSettings pp = s.pursuit;
       pp.desired_speed = speed;
       pp.lookahead_m = lookahead;
-      const Row r = summarise(run_all(Kind::kPurePursuit, s, pp, 1.0, starts, 90000, o, 0));
+      const Row r =
+          summarise(run_all(Kind::kPurePursuit, s, pp, 1.0, starts, 90000, o, 0), s.scenario.goal);
       std::ostringstream line;
       line << "lookahead " << lookahead << " m, speed " << speed << " m/s: exit runs "
            << r.exit_runs << "/" << r.runs << ", goal " << r.goal_runs << ", median time "
@@ -343,6 +355,8 @@ std::string json_row(const Row& r) {
      << ", \"exit_runs\": " << r.exit_runs << ", \"position_exit_runs\": " << r.position_exit_runs
      << ", \"exit_points\": " << r.exit_points << ", \"grid_points\": " << r.points
      << ", \"collision_runs\": " << r.collision_runs << ", \"goal_runs\": " << r.goal_runs
+     << ", \"stopped_outside_goal_runs\": " << r.stopped_outside_goal
+     << ", \"outside_goal_max_m\": " << r.outside_goal_max_m
      << ", \"success_runs\": " << r.success_runs
      << ", \"time_to_goal_s\": {\"median\": " << r.time_median_s << ", \"p95\": " << r.time_p95_s
      << "}, \"safe_stop_runs\": " << r.safe_stop_runs
@@ -354,101 +368,119 @@ std::string json_row(const Row& r) {
   return os.str();
 }
 
-}  // namespace
+/// Loads and plans the scenario; the trackers' settings from its bounds. Exits on failure.
+Setup prepare(const std::string& file) {
+  Setup s;
+  try {
+    s.scenario = vtt::scenario::load_scenario(file);
+  } catch (const std::exception& e) {
+    std::cerr << "vtt_bench_compare: " << e.what() << "\n";
+    std::exit(2);
+  }
+  vtt::planning::BoxRrt planner = vtt::planning::make_box_rrt(s.scenario);
+  const vtt::planning::PlanResult plan =
+      planner.solve(vtt::planning::make_termination(s.scenario.planner));
+  if (plan.status != vtt::planning::PlannerStatus::kSolved) {
+    std::cerr << "vtt_bench_compare: the planner did not solve '" << file << "': " << plan.message
+              << "\n";
+    std::exit(1);
+  }
+  s.world = {plan.tube, s.scenario.workspace, s.scenario.obstacles};
+  vtt::tracking::apply_scenario(s.scenario, s.tracker);
+  s.pursuit.min_speed = s.tracker.feedback.min_speed;
+  s.pursuit.max_speed = s.tracker.feedback.max_speed;
+  s.pursuit.max_turn_rate = s.tracker.feedback.max_turn_rate;
+  return s;
+}
 
-int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
-  const auto t_begin = std::chrono::steady_clock::now();
-  std::vector<Row> rows;
-  std::vector<std::string> tuning_json;
-  for (const std::string& file : o.scenarios) {
-    Setup s;
-    try {
-      s.scenario = vtt::scenario::load_scenario(file);
-    } catch (const std::exception& e) {
-      std::cerr << "vtt_bench_compare: " << e.what() << "\n";
-      return 2;
+std::string tuning_to_json(const std::string& name, const TuneResult& tune) {
+  std::ostringstream tj;
+  tj << "{\"scenario\": \"" << name << "\", \"lookahead_m\": " << tune.best.lookahead_m
+     << ", \"desired_speed\": " << tune.best.desired_speed << ", \"grid\": [";
+  for (std::size_t i = 0; i < tune.grid.size(); ++i) {
+    tj << (i ? ", " : "") << "\"" << tune.grid[i] << "\"";
+  }
+  tj << "]}";
+  return tj.str();
+}
+
+void write_figure(const Options& o, const Setup& s, double level,
+                  const std::vector<bc::DrawnRuns>& drawn) {
+  const std::string path =
+      o.figure_dir + "/compare_" + s.scenario.name + "_" + level_name(level) + "x.png";
+  std::ostringstream cap;
+  cap << s.scenario.name << ", plant disturbance " << level
+      << "x the declared bound (worst case: at the bounds, pushing away from the tube; "
+         "truth on a pose-box corner): true paths of "
+      << drawn.front().runs.size()
+      << " starts (start-box corners first) per tracker, first point of each tube exit "
+         "marked. Of these runs:";
+  for (const bc::DrawnRuns& d : drawn) {
+    int exits = 0, goals = 0, halts = 0;
+    for (const bc::LoopResult& r : d.runs) {
+      exits += r.measured.pose_exits > 0 ? 1 : 0;
+      goals += r.arrived && r.final_in_goal ? 1 : 0;
+      halts += r.halted ? 1 : 0;
     }
-    vtt::planning::BoxRrt planner = vtt::planning::make_box_rrt(s.scenario);
-    const vtt::planning::PlanResult plan =
-        planner.solve(vtt::planning::make_termination(s.scenario.planner));
-    if (plan.status != vtt::planning::PlannerStatus::kSolved) {
-      std::cerr << "vtt_bench_compare: the planner did not solve '" << file << "': " << plan.message
-                << "\n";
-      return 1;
-    }
-    s.world = {plan.tube, s.scenario.workspace, s.scenario.obstacles};
-    vtt::tracking::apply_scenario(s.scenario, s.tracker);
-    s.pursuit.min_speed = s.tracker.feedback.min_speed;
-    s.pursuit.max_speed = s.tracker.feedback.max_speed;
-    s.pursuit.max_turn_rate = s.tracker.feedback.max_turn_rate;
-    const std::string name = s.scenario.name;
-    std::fprintf(stderr, "%s: tube of %zu boxes; tuning the pure pursuit on %d starts...\n",
-                 name.c_str(), plan.tube.boxes.size(), o.tune_starts);
-    const TuneResult tune = tune_pursuit(s, o);
-    std::ostringstream tj;
-    tj << "{\"scenario\": \"" << name << "\", \"lookahead_m\": " << tune.best.lookahead_m
-       << ", \"desired_speed\": " << tune.best.desired_speed << ", \"grid\": [";
-    for (std::size_t i = 0; i < tune.grid.size(); ++i) {
-      tj << (i ? ", " : "") << "\"" << tune.grid[i] << "\"";
-      if (!o.json) std::fprintf(stderr, "  %s\n", tune.grid[i].c_str());
-    }
-    tj << "]}";
-    tuning_json.push_back(tj.str());
-    std::fprintf(stderr, "  chosen: lookahead %g m, speed %g m/s\n", tune.best.lookahead_m,
-                 tune.best.desired_speed);
-    const std::vector<Eigen::Vector3d> starts =
-        start_states(s.scenario.initial, o.starts, 42, true);
-    for (std::size_t li = 0; li < o.levels.size(); ++li) {
-      const double level = o.levels[li];
-      const bool draw = !o.figure_dir.empty() && (li == 0 || li + 1 == o.levels.size());
-      std::vector<bc::DrawnRuns> drawn;
-      for (Kind k : {Kind::kValidated, Kind::kNoCheck, Kind::kPurePursuit}) {
-        std::fprintf(stderr, "  %s at %gx: %d runs...\n", kKindNames[static_cast<int>(k)], level,
-                     o.starts);
-        std::vector<bc::LoopResult> rs =
-            run_all(k, s, tune.best, level, starts, 1000, o, draw ? o.drawn : 0);
-        Row row = summarise(rs);
-        row.scenario = name;
-        row.tracker = kKindNames[static_cast<int>(k)];
-        row.level = level;
-        rows.push_back(row);
-        if (draw) {
-          rs.resize(std::min<std::size_t>(rs.size(), static_cast<std::size_t>(o.drawn)));
-          const char* labels[] = {"vtt (validated)", "no check", "pure pursuit"};
-          drawn.push_back({labels[static_cast<int>(k)], std::move(rs)});
-        }
-      }
+    cap << " " << d.label << ": " << exits << " left the tube, " << goals << " reached the goal, "
+        << halts << " halted (model violation);";
+  }
+  cap << " vtt_bench_compare.";
+  bc::write_compare_figure(path, s.scenario, s.world.tube, drawn, cap.str());
+  std::fprintf(stderr, "  wrote %s\n", path.c_str());
+}
+
+/// Every tracker at every level on one scenario: rows appended, the tuning returned as JSON.
+std::string run_scenario(const std::string& file, const Options& o, std::vector<Row>& rows) {
+  const Setup s = prepare(file);
+  const std::string name = s.scenario.name;
+  std::fprintf(stderr, "%s: tube of %zu boxes; tuning the pure pursuit on %d starts...\n",
+               name.c_str(), s.world.tube.boxes.size(), o.tune_starts);
+  const TuneResult tune = tune_pursuit(s, o);
+  for (const std::string& line : tune.grid) std::fprintf(stderr, "  %s\n", line.c_str());
+  std::fprintf(stderr, "  chosen: lookahead %g m, speed %g m/s\n", tune.best.lookahead_m,
+               tune.best.desired_speed);
+  const std::vector<Eigen::Vector3d> starts = start_states(s.scenario.initial, o.starts, 42, true);
+  for (std::size_t li = 0; li < o.levels.size(); ++li) {
+    const double level = o.levels[li];
+    const bool draw = !o.figure_dir.empty() && (li == 0 || li + 1 == o.levels.size());
+    std::vector<bc::DrawnRuns> drawn;
+    for (Kind k : {Kind::kValidated, Kind::kNoCheck, Kind::kPurePursuit}) {
+      const int ki = static_cast<int>(k);
+      std::fprintf(stderr, "  %s at %gx: %d runs...\n", kKindNames[ki], level, o.starts);
+      std::vector<bc::LoopResult> rs =
+          run_all(k, s, tune.best, level, starts, 1000, o, draw ? o.drawn : 0);
+      Row row = summarise(rs, s.scenario.goal);
+      row.scenario = name;
+      row.tracker = kKindNames[ki];
+      row.level = level;
+      rows.push_back(row);
       if (draw) {
-        const std::string path =
-            o.figure_dir + "/compare_" + name + "_" + level_name(level) + "x.png";
-        std::ostringstream cap;
-        cap << name << ", plant disturbance " << level
-            << "x the declared bound (worst case: at the bounds, pushing away from the tube; "
-               "truth on a pose-box corner): true paths of "
-            << drawn.front().runs.size()
-            << " starts (start-box corners first) per tracker, first point of each tube exit "
-               "marked. vtt_bench_compare.";
-        bc::write_compare_figure(path, s.scenario, plan.tube, drawn, cap.str());
-        std::fprintf(stderr, "  wrote %s\n", path.c_str());
+        rs.resize(std::min<std::size_t>(rs.size(), static_cast<std::size_t>(o.drawn)));
+        const char* labels[] = {"vtt (validated)", "no check", "pure pursuit"};
+        drawn.push_back({labels[ki], std::move(rs)});
       }
     }
+    if (draw) write_figure(o, s, level, drawn);
   }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
-  if (o.json) {
-    std::printf("{\"starts\": %d, \"jobs\": %d, \"wall_s\": %.1f, \"tuning\": [", o.starts, o.jobs,
-                wall_s);
-    for (std::size_t i = 0; i < tuning_json.size(); ++i) {
-      std::printf("%s%s", i ? ", " : "", tuning_json[i].c_str());
-    }
-    std::printf("], \"rows\": [");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      std::printf("%s%s", i ? ",\n  " : "\n  ", json_row(rows[i]).c_str());
-    }
-    std::printf("]}\n");
-    return 0;
+  return tuning_to_json(name, tune);
+}
+
+void print_json(const Options& o, double wall_s, const std::vector<std::string>& tuning,
+                const std::vector<Row>& rows) {
+  std::printf("{\"starts\": %d, \"jobs\": %d, \"wall_s\": %.1f, \"tuning\": [", o.starts, o.jobs,
+              wall_s);
+  for (std::size_t i = 0; i < tuning.size(); ++i) {
+    std::printf("%s%s", i ? ", " : "", tuning[i].c_str());
   }
+  std::printf("], \"rows\": [");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::printf("%s%s", i ? ",\n  " : "\n  ", json_row(rows[i]).c_str());
+  }
+  std::printf("]}\n");
+}
+
+void print_table(double wall_s, const std::vector<Row>& rows) {
   std::printf("%-15s %-13s %5s | %5s | %7s %7s %7s | %7s %7s | %13s | %7s %7s %7s %5s %5s | %17s\n",
               "", "", "", "", "exit", "exit", "", "", "", "time to goal", "safe", "model", "",
               "halt", "", "CPU/cycle [us]");
@@ -457,8 +489,33 @@ int main(int argc, char** argv) {
       "scenario", "tracker", "dist", "runs", "pose", "xy", "collide", "goal", "success", "median",
       "p95", "stop", "violat.", "halted", "at s", "t/o", "median", "p99");
   for (const Row& r : rows) print_row(r);
+  for (const Row& r : rows) {
+    if (r.stopped_outside_goal == 0) continue;
+    std::printf(
+        "%s %s %sx: %d runs stopped for the goal with the braked truth outside it (by at "
+        "most %.2g m)\n",
+        r.scenario.c_str(), r.tracker.c_str(), level_name(r.level).c_str(), r.stopped_outside_goal,
+        r.outside_goal_max_m);
+  }
   std::printf(
       "(percentages of runs; time to goal [s] over the runs that reached it; %.0f s wall)\n",
       wall_s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  const auto t_begin = std::chrono::steady_clock::now();
+  std::vector<Row> rows;
+  std::vector<std::string> tuning;
+  for (const std::string& file : o.scenarios) tuning.push_back(run_scenario(file, o, rows));
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+  if (o.json) {
+    print_json(o, wall_s, tuning, rows);
+  } else {
+    print_table(wall_s, rows);
+  }
   return 0;
 }

@@ -67,7 +67,8 @@ LoopResult run_compare_loop(ComparedTracker& tracker, const World& world, const 
     }
     plant.advance_to(approx_seconds(t_ns + period_ns), observe, ls.grid_s);
   }
-  r.final_in_goal = contains(goal, plant.state());
+  r.final_state = plant.state();
+  r.final_in_goal = contains(goal, r.final_state);
   r.model_violations = tracker.model_violations();
   r.measured = metrics.measured();
   return r;

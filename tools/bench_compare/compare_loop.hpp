@@ -32,8 +32,9 @@ struct LoopSettings {
 struct LoopResult {
   bool arrived = false;        ///< the tracker stopped at the goal
   bool final_in_goal = false;  ///< the braked true state is in the goal box
-  bool halted = false;         ///< the tracker gave up (vtt: model violation)
-  bool timed_out = false;      ///< max_time_s reached while still running
+  Eigen::Vector3d final_state = Eigen::Vector3d::Zero();  ///< the braked true state
+  bool halted = false;     ///< the tracker gave up (vtt: model violation)
+  bool timed_out = false;  ///< max_time_s reached while still running
   double arrival_time_s = 0.0;
   double halt_time_s = -1.0;  ///< when the tracker halted [s], or -1
   std::uint64_t cycles = 0;
