@@ -93,8 +93,9 @@ class PgmReader {
   int line_ = 1;
 };
 
-// Largest side accepted: the grid's cell count must fit int and memory.
+// Largest side and pixel count accepted (a header must not make us allocate gigabytes).
 constexpr long kMaxSide = 1L << 16;
+constexpr std::size_t kMaxPixels = std::size_t{1} << 28;
 
 GrayImage read_pgm(const std::filesystem::path& path, const std::vector<unsigned char>& bytes) {
   const bool plain = bytes[1] == '2';
@@ -102,6 +103,11 @@ GrayImage read_pgm(const std::filesystem::path& path, const std::vector<unsigned
   GrayImage image;
   image.width = static_cast<int>(in.number("width", 1, kMaxSide));
   image.height = static_cast<int>(in.number("height", 1, kMaxSide));
+  if (static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) > kMaxPixels) {
+    fail(path, in.line(),
+         std::to_string(image.width) + " x " + std::to_string(image.height) +
+             " pixels: larger than the " + std::to_string(kMaxPixels) + " supported");
+  }
   const long maxval = in.number("maxval", 1, 65535);
   if (maxval != 255) {
     fail(path, in.line(),
@@ -134,9 +140,34 @@ struct SurfaceDeleter {
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
 };
 
-GrayImage read_png(const std::filesystem::path& path) {
+// cairo's PNG reader pulls the bytes through this.
+struct PngSource {
+  const std::vector<unsigned char>* bytes;
+  std::size_t position;
+};
+
+cairo_status_t read_png_bytes(void* closure, unsigned char* data, unsigned int length) {
+  auto* source = static_cast<PngSource*>(closure);
+  if (source->bytes->size() - source->position < length) return CAIRO_STATUS_READ_ERROR;
+  std::memcpy(data, source->bytes->data() + source->position, length);
+  source->position += length;
+  return CAIRO_STATUS_SUCCESS;
+}
+
+GrayImage read_png(const std::filesystem::path& path, const std::vector<unsigned char>& bytes) {
+  // The IHDR chunk (bytes 16..23: width, height, big-endian) is checked before cairo allocates.
+  const auto be32 = [&bytes](std::size_t at) {
+    return (std::size_t{bytes[at]} << 24) | (std::size_t{bytes[at + 1]} << 16) |
+           (std::size_t{bytes[at + 2]} << 8) | std::size_t{bytes[at + 3]};
+  };
+  if (bytes.size() >= 24 && be32(16) * be32(20) > kMaxPixels) {
+    fail(path, 0,
+         std::to_string(be32(16)) + " x " + std::to_string(be32(20)) + " pixels: larger than the " +
+             std::to_string(kMaxPixels) + " supported");
+  }
+  PngSource source{&bytes, 0};
   const std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      cairo_image_surface_create_from_png(path.c_str()));
+      cairo_image_surface_create_from_png_stream(read_png_bytes, &source));
   const cairo_status_t status = cairo_surface_status(surface.get());
   if (status != CAIRO_STATUS_SUCCESS) {
     fail(path, 0, std::string("cannot decode PNG: ") + cairo_status_to_string(status));
@@ -184,6 +215,16 @@ GrayImage read_png(const std::filesystem::path& path) {
 
 }  // namespace
 
+map::GrayImage decode_map_image(const std::vector<unsigned char>& bytes,
+                                const std::filesystem::path& path) {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2')) {
+    return read_pgm(path, bytes);
+  }
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return read_png(path, bytes);
+  fail(path, 0, "unsupported image format (supported: PGM P5 and P2 with maxval 255, PNG)");
+}
+
 map::GrayImage read_map_image(const std::filesystem::path& path) {
   std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) fail(path, 0, "cannot open the map image");
@@ -194,12 +235,7 @@ map::GrayImage read_map_image(const std::filesystem::path& path) {
   if (!file.read(reinterpret_cast<char*>(bytes.data()), size)) {
     fail(path, 0, "cannot read the map image");
   }
-  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2')) {
-    return read_pgm(path, bytes);
-  }
-  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return read_png(path);
-  fail(path, 0, "unsupported image format (supported: PGM P5 and P2 with maxval 255, PNG)");
+  return decode_map_image(bytes, path);
 }
 
 }  // namespace vtt::map_io

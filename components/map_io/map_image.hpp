@@ -9,6 +9,7 @@
 /// trinary and scale modes; raw mode with a translucent PNG pixel is refused (cairo
 /// premultiplies, so the gray level of such a pixel is lost).
 #include <filesystem>
+#include <vector>
 
 #include "core/map/occupancy_rule.hpp"
 
@@ -17,5 +18,9 @@ namespace vtt::map_io {
 /// Throws vtt::config::ConfigError naming the file (and for P2 the line) and what is wrong:
 /// unreadable, unknown format, bad or truncated header or pixel data, unsupported depth.
 map::GrayImage read_map_image(const std::filesystem::path& path);
+
+/// The same for an image already in memory; `path` names it in errors.
+map::GrayImage decode_map_image(const std::vector<unsigned char>& bytes,
+                                const std::filesystem::path& path);
 
 }  // namespace vtt::map_io

@@ -5,8 +5,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "../../config/error_matchers.hpp"
 #include "../../config/temp_dir.hpp"
@@ -147,8 +150,26 @@ TEST(MapFile, BadImageNamesTheImageAndWhatIsWrong) {
   expect_config_error(load, image, 2, 0, "", "bad height 'x'");
   dir.write("map.pgm", "P5\n1 1\n65535\n\x01\x02");
   expect_config_error(load, image, 3, 0, "", "maxval 65535 is not supported");
+  dir.write("map.pgm", "P5\n65536 65536\n255\n");
+  expect_config_error(load, image, 2, 0, "", "larger than");
   dir.write("map.pgm", "GIF89a");
   expect_config_error(load, image, 0, 0, "", "unsupported image format");
+}
+
+TEST(MapFile, DecodesFromMemoryAsFromTheFile) {
+  const std::filesystem::path pgm = kMaps / "depot.pgm";
+  const map::GrayImage from_file = read_map_image(pgm);
+  std::ifstream in(pgm, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
+  const map::GrayImage from_memory = decode_map_image(bytes, "depot in memory");
+  EXPECT_EQ(from_memory.gray, from_file.gray);
+  EXPECT_EQ(from_memory.width, 604);
+  expect_config_error(
+      [&] {
+        (void)decode_map_image({'P', '5'}, "x");
+      },
+      "x", 1, 0, "", "width missing");
 }
 
 // A PNG written by cairo (RGB24 or ARGB32) from gray levels and alphas.
