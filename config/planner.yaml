@@ -11,3 +11,9 @@
     max_time_s: 10.0
     status_period_s: 1.0
     exit_after_s: 0.0    # stay alive until SIGINT/SIGTERM: the tube is transient local
+    # Goals at run time (a ROS 2 robot): with goal_source: topic the planner waits for goals on
+    # /goal_pose (rviz's 2D Goal Pose) and plans each one from the robot's latest enclosure on
+    # /vtt/pose; a goal outside the workspace or in an obstacle is refused (log, /diagnostics).
+    goal_source: scenario            # scenario | topic
+    goal_tolerance_m: 0.3            # goal box = position +- this in x and y
+    goal_heading_tolerance_rad: .inf # any heading

@@ -6,6 +6,10 @@
 ///  - /vtt/planner/markers   visualization_msgs/MarkerArray (QoS "markers"): workspace, obstacles
 ///                           (red), goal (blue), initial box (grey), tube boxes (black) and
 ///                           their centres (green), in frame_id
+///  - /goal_pose (read)      geometry_msgs/PoseStamped (QoS "goal"), with goal_source: topic:
+///                           a goal to plan for, as rviz's "2D Goal Pose" publishes it
+///  - /vtt/pose (read)       vtt_msgs/StateEnclosure (QoS "pose"), with goal_source: topic:
+///                           the robot's enclosure, the start of the next plan
 ///  - /diagnostics           diagnostic_msgs/DiagnosticArray, one status named after the node
 ///                           ("/planner") with the keys below
 #include <string_view>
@@ -15,11 +19,15 @@
 namespace vtt::planner_node {
 
 using node::kDiagnosticsTopic;
+using node::kPoseTopic;
 using node::kTubeTopic;
+inline constexpr std::string_view kGoalTopic = "goal_pose";  ///< relative, as Nav2's
 inline constexpr std::string_view kMarkersTopic = "vtt/planner/markers";
 
 namespace status_key {
-inline constexpr std::string_view kState = "state";  ///< planning | solved | <status name>
+/// planning | solved | <status name>; with goal_source topic also: waiting for a goal | goal
+/// refused
+inline constexpr std::string_view kState = "state";
 inline constexpr std::string_view kIterations = "iterations";
 inline constexpr std::string_view kTreeSize = "tree_size";
 inline constexpr std::string_view kBestDistance = "best_distance_to_goal_m";

@@ -3,6 +3,7 @@
 vtt_add_library(planner_node
   SOURCES
     dds_plan_publisher.cpp
+    goal_request.cpp
     plan_messages.cpp
     planner_node.cpp
     planner_settings.cpp

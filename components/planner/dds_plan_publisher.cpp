@@ -1,5 +1,7 @@
 #include "planner/dds_plan_publisher.hpp"
 
+#include <utility>
+
 #include "node/planner_interface.hpp"
 
 namespace vtt::planner_node {
@@ -9,7 +11,7 @@ using dds::TopicNaming;
 // Resolved by the identity rather than the participant: only the identity knows the remaps.
 DdsPlanPublisher::DdsPlanPublisher(const dds::ParticipantOptions& options,
                                    const config::NodeIdentity& identity,
-                                   const dds::QosProfiles& qos)
+                                   const dds::QosProfiles& qos, bool serve_goals)
     : participant_(options),
       graph_(participant_),
       tube_(participant_.create_writer<msg::Tube>(identity.dds_topic(kTubeTopic), qos.at("tube"),
@@ -21,6 +23,33 @@ DdsPlanPublisher::DdsPlanPublisher(const dds::ParticipantOptions& options,
   graph_.add(tube_);
   graph_.add(markers_);
   graph_.add(status_);
+  if (!serve_goals) return;
+  goal_reader_.emplace(participant_.create_reader<msg::PoseStamped>(
+      identity.dds_topic(kGoalTopic), qos.at("goal"),
+      [this](const msg::PoseStamped& g, const dds::SampleInfo&) {
+        const std::lock_guard lock(mutex_);
+        goal_ = g;
+      },
+      {}, TopicNaming::kRaw));
+  pose_reader_.emplace(participant_.create_reader<msg::StateEnclosure>(
+      identity.dds_topic(kPoseTopic), qos.at("pose"),
+      [this](const msg::StateEnclosure& p, const dds::SampleInfo&) {
+        const std::lock_guard lock(mutex_);
+        pose_ = p;
+      },
+      {}, TopicNaming::kRaw));
+  graph_.add(*goal_reader_);
+  graph_.add(*pose_reader_);
+}
+
+std::optional<msg::PoseStamped> DdsPlanPublisher::take_goal() {
+  const std::lock_guard lock(mutex_);
+  return std::exchange(goal_, std::nullopt);
+}
+
+std::optional<msg::StateEnclosure> DdsPlanPublisher::latest_pose() {
+  const std::lock_guard lock(mutex_);
+  return pose_;
 }
 
 }  // namespace vtt::planner_node

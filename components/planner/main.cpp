@@ -20,6 +20,10 @@ tube independently, then publishes it on /vtt/tube (DDS topic rt/vtt/tube; relia
 local, depth 1, so late joiners get it), the rviz scene (obstacles, goal, tube) as
 visualization_msgs/MarkerArray on /vtt/planner/markers, and its status on /diagnostics. Stays
 alive until SIGINT/SIGTERM (or exit_after_s) so the tube remains available.
+With -p goal_source:=topic it plans for each goal received on /goal_pose instead
+(geometry_msgs/PoseStamped, rviz's "2D Goal Pose"; goal box = position +- goal_tolerance_m),
+from the robot's latest enclosure on /vtt/pose; a goal outside the workspace or in an obstacle is
+refused (log and /diagnostics) and nothing is published.
 
 Usage: vtt_planner [--scenario FILE] [--save-tube FILE] [--dry-run]
                    [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
@@ -47,10 +51,12 @@ int run(const vtt::node::NodeCommandLine& command_line) {
   if (!settings.dry_run) {
     publisher = std::make_unique<vtt::planner_node::DdsPlanPublisher>(
         command_line.participant, command_line.identity,
-        vtt::dds::load_qos_profiles(settings.qos_file));
+        vtt::dds::load_qos_profiles(settings.qos_file),
+        settings.goal_source == vtt::planner_node::PlannerSettings::GoalSource::kTopic);
   }
-  vtt::planner_node::PlannerNode node(
-      settings, scenario, command_line.identity.fully_qualified_name(), publisher.get());
+  vtt::planner_node::PlannerNode node(settings, scenario,
+                                      command_line.identity.fully_qualified_name(), publisher.get(),
+                                      publisher.get());
   vtt::config::NodeLog log(command_line.identity, command_line.ros,
                            vtt::config::LogSeverity::kError);
   std::optional<vtt::ros2::RosoutLog> rosout;  // a dry run has no participant

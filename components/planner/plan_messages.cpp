@@ -96,9 +96,9 @@ msg::DiagnosticArray status_message(const std::string& node_name, const std::str
   msg::DiagnosticStatus st;
   st.name = node_name;
   st.hardware_id = "vtt";
-  st.level = state == "solved"     ? msg::DiagnosticStatus::kOk
-             : state == "planning" ? msg::DiagnosticStatus::kWarn
-                                   : msg::DiagnosticStatus::kError;
+  st.level = state == "solved" || state == "waiting for a goal" ? msg::DiagnosticStatus::kOk
+             : state == "planning" || state == "goal refused"   ? msg::DiagnosticStatus::kWarn
+                                                                : msg::DiagnosticStatus::kError;
   st.message = state == "solved" ? "tube published" : state;
   using namespace status_key;
   st.values = {{std::string(kState), state},

@@ -1,5 +1,7 @@
 #include "planner/planner_settings.hpp"
 
+#include <limits>
+
 #include "config/parameter_table.hpp"
 
 namespace vtt::planner_node {
@@ -31,7 +33,16 @@ const Table& table() {
                      "/diagnostics period once planned"),
        Table::number("exit_after_s", &S::exit_after_s, config::between(0, 1e9), "s",
                      "0: stay alive (the tube is transient local) until SIGINT/SIGTERM;\n"
-                     "> 0: exit that long after publishing")});
+                     "> 0: exit that long after publishing"),
+       Table::choice("goal_source", &S::goal_source,
+                     {{"scenario", S::GoalSource::kScenario}, {"topic", S::GoalSource::kTopic}},
+                     "plan the scenario's goal once, or each goal on /goal_pose\n"
+                     "(geometry_msgs/PoseStamped, rviz's 2D Goal Pose) from the robot's pose"),
+       Table::number("goal_tolerance_m", &S::goal_tolerance_m, config::positive_up_to(1e6), "m",
+                     "/goal_pose: goal box = position +- this in x and y"),
+       Table::number("goal_heading_tolerance_rad", &S::goal_heading_tolerance_rad,
+                     config::between(1e-9, std::numeric_limits<double>::infinity()), "rad",
+                     "/goal_pose: heading = yaw +- this (.inf: any heading)")});
   return kTable;
 }
 

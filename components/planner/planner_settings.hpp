@@ -3,6 +3,7 @@
 /// Relative paths in a parameter file are relative to that file's folder; given with -p or on
 /// the command line they are relative to the working directory.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,12 @@ struct PlannerSettings {
   double exit_after_s = 0.0;
   /// No DDS at all: plan, print, save the tube file, exit (for tools and CI).
   bool dry_run = false;
+  /// Where goals come from: the scenario (plan once at start) or /goal_pose (plan for each
+  /// goal received, from the robot's latest pose enclosure once one arrived).
+  enum class GoalSource { kScenario, kTopic } goal_source = GoalSource::kScenario;
+  double goal_tolerance_m = 0.3;  ///< /goal_pose: half-width of the goal box in x and y
+  /// /goal_pose: half-width of the heading interval; infinite (the default): any heading.
+  double goal_heading_tolerance_rad = std::numeric_limits<double>::infinity();
 };
 
 /// Reads the parameters; unknown ones and bad values are vtt::config::ConfigError at the line

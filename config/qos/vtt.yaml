@@ -30,6 +30,11 @@ profiles:
   # What rviz shows: reliable (ros2-interop.md); transient local so a late rviz sees the scene.
   markers: {base: default, durability: transient_local, depth: 1}
 
+  # /goal_pose as rviz's 2D Goal Pose tool publishes it (ROS 2's default QoS), and /map as
+  # nav2_map_server does (reliable, transient local: a late subscriber still gets the map).
+  goal: {base: default}
+  map: {base: default, durability: transient_local, depth: 1}
+
   # diagnostic_msgs/DiagnosticArray status reports.
   status: {base: default, depth: 10}
 

@@ -192,6 +192,108 @@ TEST_P(PlannerOverDds, PublishesItsLogOnRosout) {
       got, [](const msg::Log& l) { return l.msg.find("solved in") != std::string::npos; }));
 }
 
+/// Polls `done` every 20 ms for up to `seconds`; true once it holds.
+template <class F>
+bool eventually(F done, int seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+msg::PoseStamped goal_pose(double x, double y) {
+  msg::PoseStamped g;
+  g.header.frame_id = "map";
+  g.pose.position = {x, y, 0.0};
+  return g;  // identity orientation (w = 1)
+}
+
+// goal_source: topic, as a ROS 2 user drives it: goals from rviz on /goal_pose, the robot's pose
+// enclosure on /vtt/pose. A goal in an obstacle is refused (log and /diagnostics, no tube); a
+// valid one gets a checked tube to its box, from the scenario's start before any pose and from
+// the robot's enclosure after one.
+TEST_P(PlannerOverDds, ServesGoalsFromGoalPose) {
+  const auto [vendor, domain] = GetParam();
+  const std::string xml = kSource + "/config/dds/loopback.{vendor}.xml";
+  auto p = planner({"--dds", vendor, "--domain", std::to_string(domain + 10), "--dds-config", xml,
+                    "--ros-args", "-p", "goal_source:=topic", "-p", "goal_tolerance_m:=0.4"});
+  ASSERT_TRUE(p->wait_for("waiting for goals", 30)) << p->err();
+  dds::Participant participant(test_participant(vendor, domain + 10, xml));
+  const dds::QosProfiles qos = dds::load_qos_profiles(kSource + "/config/qos/vtt.yaml");
+  std::mutex m;
+  std::vector<msg::Tube> tubes;
+  std::vector<std::string> states;
+  auto tube_reader = participant.create_reader<msg::Tube>(
+      "/vtt/tube", qos.at("tube"), [&](const msg::Tube& t, const dds::SampleInfo&) {
+        const std::lock_guard<std::mutex> lock(m);
+        tubes.push_back(t);
+      });
+  auto status_reader = participant.create_reader<msg::DiagnosticArray>(
+      "/diagnostics", qos.at("status"), [&](const msg::DiagnosticArray& a, const dds::SampleInfo&) {
+        const std::lock_guard<std::mutex> lock(m);
+        for (const auto& st : a.status) {
+          for (const auto& kv : st.values) {
+            if (kv.key == "state") states.push_back(kv.value);
+          }
+        }
+      });
+  auto goals = participant.create_writer<msg::PoseStamped>("/goal_pose", qos.at("goal"));
+  auto poses = participant.create_writer<msg::StateEnclosure>("/vtt/pose", qos.at("pose"));
+  ASSERT_TRUE(
+      eventually([&] { return goals.matched_count() > 0 && poses.matched_count() > 0; }, 20));
+  const auto tube_count = [&] {
+    const std::lock_guard<std::mutex> lock(m);
+    return tubes.size();
+  };
+
+  goals.write(goal_pose(3.0, 3.0));  // inside obstacle 0: x [2.5, 3.5], y [0, 6]
+  ASSERT_TRUE(p->wait_for("goal refused: goal (3, 3) is inside obstacle 0", 20)) << p->err();
+  EXPECT_TRUE(eventually(
+      [&] {
+        const std::lock_guard<std::mutex> lock(m);
+        return std::ranges::find(states, "goal refused") != states.end();
+      },
+      10));
+  EXPECT_EQ(tube_count(), 0U) << "a refused goal published a tube";
+
+  goals.write(goal_pose(8.75, 1.5));
+  ASSERT_TRUE(eventually([&] { return tube_count() == 1; }, 60)) << p->err();
+  const Scenario s = scenario::load_scenario(scenario("reference"));
+  {
+    const std::lock_guard<std::mutex> lock(m);
+    const msg::Tube& t = tubes[0];
+    EXPECT_GE(t.goal.x.lower, 8.35);
+    EXPECT_LE(t.goal.x.upper, 9.15);
+    EXPECT_GE(t.goal.y.lower, 1.1);
+    EXPECT_LE(t.goal.y.upper, 1.9);
+    EXPECT_EQ(t.initial.x.lower, s.initial(0).lower());  // no pose yet: the scenario's start
+  }
+
+  // The robot stopped at that goal: the next plan starts from its enclosure (grown by its width).
+  msg::StateEnclosure at_goal;
+  at_goal.header.frame_id = "map";
+  at_goal.box = {{8.6, 8.7}, {1.4, 1.5}, {-0.05, 0.05}};
+  poses.write(at_goal);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  goals.write(goal_pose(1.0, 1.5));
+  ASSERT_TRUE(eventually([&] { return tube_count() == 2; }, 60)) << p->err();
+  {
+    const std::lock_guard<std::mutex> lock(m);
+    const msg::Tube& t = tubes[1];
+    EXPECT_NE(t.plan_id, tubes[0].plan_id);
+    EXPECT_LE(t.initial.x.lower, 8.5 + 1e-9);
+    EXPECT_GE(t.initial.x.upper, 8.8 - 1e-9);
+    EXPECT_LE(t.initial.theta.lower, -0.15 + 1e-9);
+    // The first box holds the start: the tracker finds the stopped robot inside the tube.
+    EXPECT_LE(t.boxes.front().state.x.lower, t.initial.x.lower);
+    EXPECT_GE(t.boxes.front().state.x.upper, t.initial.x.upper);
+  }
+  p->signal(SIGINT);
+  EXPECT_EQ(p->wait(30), 0) << p->err();
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, PlannerOverDds,
                          ::testing::Values(std::make_pair("cyclonedds", 71),
                                            std::make_pair("fastdds", 72)));
