@@ -74,6 +74,9 @@ MapFile map_from(const ConfigNode& root, const std::filesystem::path& base_dir) 
   MapFile out;
   const map::GridGeometry geometry = read_geometry(root);
   out.rule = read_rule(root);
+  const ConfigNode origin = root.at("origin");
+  out.nominal = {root.at("resolution").as_double(), origin.at(std::size_t{0}).as_double(),
+                 origin.at(std::size_t{1}).as_double(), geometry.origin_yaw};
   const std::filesystem::path name(image_name);
   out.image_path = name.is_absolute() ? name : base_dir / name;
   const map::GrayImage pixels = read_map_image(out.image_path);

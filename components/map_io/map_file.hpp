@@ -26,9 +26,18 @@
 
 namespace vtt::map_io {
 
+/// The YAML's numbers as map_server reads them (nearest doubles): what a map server publishes
+/// (nav_msgs/MapMetaData: resolution as float32, the origin pose as doubles).
+struct MapNominal {
+  double resolution = 0;
+  double origin_x = 0, origin_y = 0, origin_yaw = 0;
+};
+
 struct MapFile {
+  /// The grid; its geometry holds enclosures of the YAML's decimals (for boxes).
   map::OccupancyGrid grid;
   map::OccupancyRule rule;
+  MapNominal nominal;
   /// The image file as opened (the YAML's folder joined with `image`).
   std::filesystem::path image_path;
 };

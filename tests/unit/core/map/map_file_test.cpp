@@ -41,6 +41,8 @@ TEST(MapFile, DepotLoadsAsMapServerReadsIt) {
   EXPECT_TRUE(m.grid.geometry.resolution.contains(0.05));
   EXPECT_FALSE(m.grid.geometry.resolution.is_point());  // 0.05 is no double: its enclosure
   EXPECT_EQ(m.grid.geometry.origin_x, Interval(0.0));
+  EXPECT_EQ(m.nominal.resolution, 0.05);  // the nearest double, as map_server reads it
+  EXPECT_TRUE(m.grid.geometry.resolution.contains(m.nominal.resolution));
   EXPECT_EQ(m.rule.mode, map::MapMode::kTrinary);
   // The reference README: 5947 occupied pixels, the rest free.
   EXPECT_EQ(count(m.grid, kOccupied), 5947);
@@ -58,6 +60,8 @@ TEST(MapFile, Tb3SandboxHasUnknownCells) {
   EXPECT_EQ(m.grid.width, 384);
   EXPECT_EQ(m.grid.height, 384);
   EXPECT_TRUE(m.grid.geometry.origin_x.contains(-10.0));
+  EXPECT_EQ(m.nominal.origin_x, -10.0);
+  EXPECT_EQ(m.nominal.origin_y, -10.0);
   EXPECT_GT(count(m.grid, kUnknown), 0);  // grey 205 against free_thresh 0.196
   EXPECT_GT(count(m.grid, kOccupied), 0);
   EXPECT_GT(count(m.grid, kFree), 0);
