@@ -1,8 +1,9 @@
-# vtt::ros2: what makes ROS 2 tools see vtt as ROS 2 nodes, without depending on ROS 2.
-#   message definitions  the .msg texts (embedded at build time), parsed specs, rosbag2 schemas
-#   type hashes          REP 2011 RIHS01 (type description JSON + SHA-256)
-#   CDR decoding         any known type from its .msg spec into a value tree (YAML, JSON)
-#   node graph           ros_discovery_info publishing for a node (vtt::ros2_graph)
+# What makes ROS 2 tools see vtt as ROS 2 nodes, without depending on ROS 2, by layer:
+#   interfaces/  below the transport (vtt::dds links it for the type hash in USER_DATA): the
+#                .msg texts (embedded at build time), parsed specs, rosbag2 schemas, REP 2011
+#                type hashes, CDR decoding of any known type into a value tree (YAML, JSON)
+#   mcap/        the MCAP file format, no DDS
+#   graph/, bridge/, bag/  above the transport (vtt::dds): node graph, raw endpoints, rosbag2
 find_package(OpenSSL REQUIRED COMPONENTS Crypto GLOBAL)
 
 # One entry per type of idl/CMakeLists.txt: vtt_msgs from idl/vtt_msgs/msg, the standard types
@@ -23,25 +24,26 @@ foreach(type IN LISTS VTT_IDL_TYPES)
 endforeach()
 list(LENGTH _vtt_msg_files _vtt_msg_count)
 set(_vtt_msg_cpp "${CMAKE_CURRENT_BINARY_DIR}/generated/message_definitions_data.cpp")
+set(_vtt_embed "${CMAKE_CURRENT_SOURCE_DIR}/interfaces/embed_msg_definitions.cmake")
 string(REPLACE ";" "|" _vtt_msg_entries_arg "${_vtt_msg_entries}")  # "|": no list escaping
 add_custom_command(
   OUTPUT "${_vtt_msg_cpp}"
   COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${_vtt_msg_cpp}" "-DENTRIES=${_vtt_msg_entries_arg}"
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_msg_definitions.cmake"
-  DEPENDS ${_vtt_msg_files} "${CMAKE_CURRENT_SOURCE_DIR}/embed_msg_definitions.cmake"
+          -P "${_vtt_embed}"
+  DEPENDS ${_vtt_msg_files} "${_vtt_embed}"
   COMMENT "Embedding ${_vtt_msg_count} .msg definitions"
   VERBATIM)
 
 vtt_add_library(ros2
   SOURCES
     "${_vtt_msg_cpp}"
-    message_definitions.cpp
-    msg_spec.cpp
-    type_registry.cpp
-    sha256.cpp
-    type_hash.cpp
-    dynamic_message.cpp
-    message_format.cpp
+    interfaces/message_definitions.cpp
+    interfaces/msg_spec.cpp
+    interfaces/type_registry.cpp
+    interfaces/sha256.cpp
+    interfaces/type_hash.cpp
+    interfaces/dynamic_message.cpp
+    interfaces/message_format.cpp
   PRIVATE_LIBS OpenSSL::Crypto)
 
 # vtt::ros2_mcap: MCAP files written and checked from the MCAP specification (no DDS, no ROS);

@@ -14,8 +14,8 @@
 #include <thread>
 
 #include "ros2/bridge/raw_endpoints.hpp"
-#include "ros2/dynamic_message.hpp"
-#include "ros2/message_format.hpp"
+#include "ros2/interfaces/dynamic_message.hpp"
+#include "ros2/interfaces/message_format.hpp"
 #include "tools/ros/commands.hpp"
 
 namespace vtt::ros_cli {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dds/transport/ports.hpp"
-#include "ros2/type_hash.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 
 namespace vtt::dds::detail {
 

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "ros2/message_definitions.hpp"
-#include "ros2/type_hash.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 
 namespace vtt::ros2 {
 

@@ -29,7 +29,7 @@ struct WriterOptions {
   /// A chunk is closed once its records reach this many bytes (rosbag2's default is 768 KiB).
   std::size_t chunk_size = std::size_t{768} * 1024;
   /// Chunk compression: "" (none, what vtt_bag writes) or "zstd" (rosbag2's default).
-  std::string compression;
+  std::string compression{};
 };
 
 class McapWriter {

@@ -17,9 +17,9 @@
 #include "expected_json.hpp"
 #include "ros2/bag/qos_yaml.hpp"
 #include "ros2/bag/rosbag2_writer.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 #include "ros2/mcap/mcap_reader.hpp"
-#include "ros2/message_definitions.hpp"
-#include "ros2/type_hash.hpp"
 #include "ros2_test_support.hpp"
 #include "sample_values.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "dds/messages/traits.hpp"
 #include "expected_json.hpp"
-#include "ros2/type_hash.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 #include "ros2_test_support.hpp"
 #include "sample_values.hpp"
 

@@ -20,7 +20,7 @@
 
 #include "../plant/domain_lease.hpp"
 #include "../timing_rule.hpp"
-#include "ros2/type_hash.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 #include "ros2_test_support.hpp"
 
 namespace vtt::test {

@@ -1,7 +1,7 @@
 // vtt's own dynamic decoder (used by vtt_ros topic echo) against the values sent: every sample of
 // every type, serialized by both vendors' type support, decodes to the JSON written field by field
 // from the structs.
-#include "ros2/dynamic_message.hpp"
+#include "ros2/interfaces/dynamic_message.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "dds/fastdds/types/cdr.hpp"
 #include "dds/messages/traits.hpp"
 #include "expected_json.hpp"
-#include "ros2/message_format.hpp"
+#include "ros2/interfaces/message_format.hpp"
 #include "sample_values.hpp"
 
 namespace vtt::ros2 {

@@ -1,5 +1,5 @@
 // Embedded .msg texts are byte-identical to the files, and the schema text is rosbag2's.
-#include "ros2/message_definitions.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // The .msg parser: types, arrays, bounds, constants, defaults, errors with line numbers.
-#include "ros2/msg_spec.hpp"
+#include "ros2/interfaces/msg_spec.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "ros2/type_registry.hpp"
+#include "ros2/interfaces/type_registry.hpp"
 
 namespace vtt::ros2 {
 namespace {

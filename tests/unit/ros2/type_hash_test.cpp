@@ -1,6 +1,6 @@
 // RIHS01 type hashes: the standard types against the Jazzy values of the interop notes (from
 // ROS 2's own generator), and the description JSON's shape for a hand-checkable type.
-#include "ros2/type_hash.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "ros2/msg_spec.hpp"
-#include "ros2/type_registry.hpp"
+#include "ros2/interfaces/msg_spec.hpp"
+#include "ros2/interfaces/type_registry.hpp"
 
 namespace vtt::ros2 {
 namespace {

@@ -1,8 +1,8 @@
-#include "ros2/type_registry.hpp"
+#include "ros2/interfaces/type_registry.hpp"
 
 #include <stdexcept>
 
-#include "ros2/message_definitions.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
 
 namespace vtt::ros2 {
 

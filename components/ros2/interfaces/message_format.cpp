@@ -1,5 +1,5 @@
 // YAML in the shape rosidl_runtime_py's message_to_yaml (yaml.dump, block style) gives, and JSON.
-#include "ros2/message_format.hpp"
+#include "ros2/interfaces/message_format.hpp"
 
 #include <array>
 #include <charconv>

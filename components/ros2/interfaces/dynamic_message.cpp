@@ -1,7 +1,7 @@
 // XCDR1 (plain CDR, little endian) decoding driven by .msg specs. Alignment is relative to the
 // byte after the encapsulation header, primitives align to their size (8 for 64-bit types),
 // strings and sequences carry a uint32 length, fixed arrays none, @final structs no header.
-#include "ros2/dynamic_message.hpp"
+#include "ros2/interfaces/dynamic_message.hpp"
 
 #include <bit>
 #include <cstring>

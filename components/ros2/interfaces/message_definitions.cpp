@@ -1,5 +1,5 @@
 // Lookup of the embedded .msg texts and rosbag2's concatenated schema text.
-#include "ros2/message_definitions.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
 
 #include <algorithm>
 #include <functional>

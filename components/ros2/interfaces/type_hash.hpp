@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "ros2/msg_spec.hpp"
-#include "ros2/type_registry.hpp"
+#include "ros2/interfaces/msg_spec.hpp"
+#include "ros2/interfaces/type_registry.hpp"
 
 namespace vtt::ros2 {
 

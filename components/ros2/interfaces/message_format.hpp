@@ -2,7 +2,7 @@
 /// Text forms of a DynamicValue: YAML as `ros2 topic echo` prints it, and JSON.
 #include <string>
 
-#include "ros2/dynamic_message.hpp"
+#include "ros2/interfaces/dynamic_message.hpp"
 
 namespace vtt::ros2 {
 

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "ros2/type_registry.hpp"
+#include "ros2/interfaces/type_registry.hpp"
 
 namespace vtt::ros2 {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "ros2/message_definitions.hpp"
-#include "ros2/msg_spec.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
+#include "ros2/interfaces/msg_spec.hpp"
 
 namespace vtt::ros2 {
 

@@ -3,14 +3,14 @@
 //              separators=(", ", ": "), ensure_ascii=True, sort_keys=False)
 // with T = {"type_name": ..., "fields": [{"name": ..., "type": {"type_id": ..., "capacity": ...,
 // "string_capacity": ..., "nested_type_name": ...}}]} and default values removed.
-#include "ros2/type_hash.hpp"
+#include "ros2/interfaces/type_hash.hpp"
 
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "ros2/sha256.hpp"
+#include "ros2/interfaces/sha256.hpp"
 
 namespace vtt::ros2 {
 namespace {

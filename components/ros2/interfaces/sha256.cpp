@@ -1,4 +1,4 @@
-#include "ros2/sha256.hpp"
+#include "ros2/interfaces/sha256.hpp"
 
 #include <openssl/evp.h>
 

@@ -2,7 +2,7 @@
 //   TYPE NAME [DEFAULT]       field, TYPE = prim | string<=N | pkg/Type | Type, with [] [N] [<=N]
 //   TYPE NAME=VALUE           constant
 // Comments start at '#' outside quotes.
-#include "ros2/msg_spec.hpp"
+#include "ros2/interfaces/msg_spec.hpp"
 
 #include <array>
 #include <cctype>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "ros2/message_definitions.hpp"
+#include "ros2/interfaces/message_definitions.hpp"
 
 namespace vtt::ros2 {
 namespace {
