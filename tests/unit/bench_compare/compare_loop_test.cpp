@@ -1,7 +1,8 @@
-// One small closed loop of the comparison: on a hand-made L-shaped tube, under the plant's worst
-// case at the declared bound, vtt's validated tracker leaves the tube at no grid point from any
-// corner of the start box (the proof's claim, asserted), and reaches the goal; the two baselines
-// run through the same loop.
+// Small closed loops of the comparison on a hand-made L-shaped tube: under the plant's worst case
+// at the declared bound vtt's validated tracker leaves the tube at no grid point from any corner
+// of the start box (the proof's claim, asserted) and reaches the goal; the loop runs it exactly
+// as plant::run_closed_loop does; at 3x the bound it halts on a proved model violation; the two
+// baselines run through the same loop.
 #include "bench_compare/compare_loop.hpp"
 
 #include <gtest/gtest.h>
@@ -58,6 +59,42 @@ TEST(CompareLoop, ValidatedTrackerNeverLeavesTheTubeAtTheDeclaredBound) {
     EXPECT_EQ(r.rejected_commands, 0U);
     EXPECT_EQ(r.cycle_cpu_us.size(), r.cycles);
   }
+}
+
+TEST(CompareLoop, RunsTheValidatedTrackerAsTheProjectsClosedLoopDoes) {
+  // Same plant, disturbance stream, adversary and sensor as plant::run_closed_loop: the same run.
+  const Fixture f;
+  const Eigen::Vector3d x0 = start_corners()[5];
+  LoopSettings ls;
+  ls.seed = 7;
+  ValidatedTracker tracker(f.settings, f.world.tube, f.goal);
+  const LoopResult r = run_compare_loop(tracker, f.world, f.goal, x0, ls);
+  plant::ClosedLoopSettings cs;
+  cs.seed = 7;
+  const plant::ClosedLoopResult c =
+      plant::run_closed_loop(f.settings, f.world.tube, f.goal, x0, cs);
+  ASSERT_TRUE(c.arrived) << plant::summary(c);
+  EXPECT_TRUE(r.arrived);
+  EXPECT_EQ(r.arrival_time_s, c.arrival_time_s);
+  EXPECT_EQ(r.final_state, c.final_state);
+  EXPECT_EQ(r.measured.pose_exits, c.exits);
+  EXPECT_EQ(r.safe_stop_cycles, c.counters.commands_by_level[3]);
+}
+
+TEST(CompareLoop, BeyondTheDeclaredBoundTheValidatedTrackerHalts) {
+  // The plant at 3x the bound the tracker declares: the monitor proves the violation and the
+  // run ends without the goal (never a success), inside the tube.
+  const Fixture f;
+  LoopSettings ls;
+  ls.disturbance = {3 * f.settings.validator.disturbance.dv,
+                    3 * f.settings.validator.disturbance.du};
+  ValidatedTracker tracker(f.settings, f.world.tube, f.goal);
+  const LoopResult r = run_compare_loop(tracker, f.world, f.goal, start_corners()[3], ls);
+  EXPECT_TRUE(r.halted);
+  EXPECT_GE(r.model_violations, 1U);
+  EXPECT_FALSE(r.arrived);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.measured.pose_exits, 0U);
 }
 
 TEST(CompareLoop, BaselinesRunTheSameLoop) {
