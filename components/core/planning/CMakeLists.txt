@@ -7,6 +7,7 @@ vtt_add_library(planning
     edge_propagator.cpp
     free_space_paving.cpp
     integrator_edge_propagator.cpp
+    obstacle_index.cpp
     planner_status.cpp
     random.cpp
     termination_condition.cpp

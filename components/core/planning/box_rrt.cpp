@@ -94,7 +94,7 @@ PlanningProblem make_problem(const Scenario& scenario) {
           scenario.tracking_margin};
 }
 
-BoxRrt make_box_rrt(const Scenario& scenario) {
+BoxRrt make_box_rrt(const Scenario& scenario, ObstacleSearch search) {
   std::shared_ptr<const EdgePropagator> propagator;
   if (scenario.planner.enclosure == EdgeEnclosure::kTaylorModel) {
     const BoxRrtParams& p = scenario.planner;
@@ -103,9 +103,10 @@ BoxRrt make_box_rrt(const Scenario& scenario) {
   } else {
     propagator = std::make_shared<DubinsInclusionPropagator>(scenario.disturbance);
   }
-  return BoxRrt(make_problem(scenario), scenario.planner,
-                std::make_shared<BoxWorldValidityChecker>(scenario.workspace, scenario.obstacles),
-                std::move(propagator));
+  return BoxRrt(
+      make_problem(scenario), scenario.planner,
+      std::make_shared<BoxWorldValidityChecker>(scenario.workspace, scenario.obstacles, search),
+      std::move(propagator));
 }
 
 TerminationCondition make_termination(const BoxRrtParams& params) {
@@ -204,7 +205,7 @@ std::optional<ConnectivityResult> BoxRrt::pave() const {
   }
   const ConnectivityQuery q{w, world_->obstacles(), *growth_, problem_.initial.head<2>(),
                             problem_.goal.head<2>()};
-  return pave_connectivity(q);
+  return pave_connectivity(q, {}, world_->search());
 }
 
 StateBox BoxRrt::margin_box(const Eigen::Vector3d& n) const {

@@ -109,7 +109,9 @@ class BoxRrt {
 
 /// The planner for a scenario with the default parts: BoxWorldValidityChecker over the
 /// workspace and obstacles, DubinsInclusionPropagator with the scenario's disturbance bounds.
-BoxRrt make_box_rrt(const Scenario& scenario);
+/// `search`: how the checker (and the paving) look up obstacles; kLinear gives the same plan,
+/// only slower on many obstacles (for comparisons).
+BoxRrt make_box_rrt(const Scenario& scenario, ObstacleSearch search = ObstacleSearch::kGrid);
 /// The termination condition of the scenario's planner parameters.
 TerminationCondition make_termination(const BoxRrtParams& params);
 

@@ -20,24 +20,29 @@ enum class CellState : std::uint8_t { kBlocked, kClear, kUndecided };
 // The workspace shrunk and the obstacles grown by the growth, every bound rounded to the side of
 // less growth: a box inside a grown obstacle here is inside the exact one, and a box missing the
 // shrunk workspace here misses the exact one (which is then possibly empty).
+// The grown obstacles are looked up in an ObstacleIndex: classify's verdict depends only on
+// which of them meet the box (and whether one holds it), never on their order, and the index
+// hands over every one that meets it.
 struct GrownWorld {
   Interval x, y;  // empty when the workspace is narrower than twice the growth
-  std::vector<std::pair<Interval, Interval>> obstacles;
+  ObstacleIndex obstacles;
 };
 
-GrownWorld grown_world(const ConnectivityQuery& q) {
+GrownWorld grown_world(const ConnectivityQuery& q, ObstacleSearch search) {
   using rounding::add_down;
   using rounding::sub_up;
   const PlanarGrowth& g = q.growth;
-  GrownWorld w;
-  w.x = Interval(add_down(q.workspace(0).lower(), g.x), sub_up(q.workspace(0).upper(), g.x));
-  w.y = Interval(add_down(q.workspace(1).lower(), g.y), sub_up(q.workspace(1).upper(), g.y));
+  std::vector<PlanarBox> grown;
   for (const PlanarBox& o : q.obstacles) {
     if (is_empty(o)) continue;  // blocks nothing
-    w.obstacles.emplace_back(Interval(sub_up(o(0).lower(), g.x), add_down(o(0).upper(), g.x)),
-                             Interval(sub_up(o(1).lower(), g.y), add_down(o(1).upper(), g.y)));
+    PlanarBox b;
+    b << Interval(sub_up(o(0).lower(), g.x), add_down(o(0).upper(), g.x)),
+        Interval(sub_up(o(1).lower(), g.y), add_down(o(1).upper(), g.y));
+    grown.push_back(b);
   }
-  return w;
+  return {Interval(add_down(q.workspace(0).lower(), g.x), sub_up(q.workspace(0).upper(), g.x)),
+          Interval(add_down(q.workspace(1).lower(), g.y), sub_up(q.workspace(1).upper(), g.y)),
+          ObstacleIndex(grown, search)};
 }
 
 // Exact comparisons of bounds only. Blocked: no point of the box has its growth box inside the
@@ -46,11 +51,13 @@ GrownWorld grown_world(const ConnectivityQuery& q) {
 CellState classify(const Interval& x, const Interval& y, const GrownWorld& w) {
   if (!x.intersects(w.x) || !y.intersects(w.y)) return CellState::kBlocked;
   bool clear = x.subset_of(w.x) && y.subset_of(w.y);
-  for (const auto& [ox, oy] : w.obstacles) {
-    if (!x.intersects(ox) || !y.intersects(oy)) continue;
-    if (x.subset_of(ox) && y.subset_of(oy)) return CellState::kBlocked;
+  const bool blocked = w.obstacles.for_each_candidate(x, y, [&](const ObstacleIndex::Entry& o) {
+    if (!x.intersects(o.x) || !y.intersects(o.y)) return false;
+    if (x.subset_of(o.x) && y.subset_of(o.y)) return true;
     clear = false;
-  }
+    return false;
+  });
+  if (blocked) return CellState::kBlocked;
   return clear ? CellState::kClear : CellState::kUndecided;
 }
 
@@ -191,7 +198,8 @@ void check_query(const ConnectivityQuery& q, const PavingLimits& limits) {
 
 }  // namespace
 
-ConnectivityResult pave_connectivity(const ConnectivityQuery& query, const PavingLimits& limits) {
+ConnectivityResult pave_connectivity(const ConnectivityQuery& query, const PavingLimits& limits,
+                                     ObstacleSearch search) {
   const auto t0 = std::chrono::steady_clock::now();
   check_query(query, limits);
   ConnectivityResult r;
@@ -203,7 +211,7 @@ ConnectivityResult pave_connectivity(const ConnectivityQuery& query, const Pavin
     if (!xs.empty() && !ys.empty()) break;
   }
   if (finest >= 1) {
-    Paving paving(grown_world(query), std::move(xs), std::move(ys));
+    Paving paving(grown_world(query, search), std::move(xs), std::move(ys));
     for (int depth = std::min(kFirstDepth, finest);; depth = std::min(depth + 2, finest)) {
       const bool built = paving.build(depth, limits.cell_budget - r.cells);
       r.cells += paving.cells();

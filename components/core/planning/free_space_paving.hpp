@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/planning/obstacle_index.hpp"
 #include "core/tube/tube.hpp"
 
 namespace vtt::planning {
@@ -61,7 +62,10 @@ struct ConnectivityResult {
 
 /// Paves at depths 4, 6, ... up to limits.max_depth and stops at the first depth that separates
 /// or joins start and goal. Throws std::invalid_argument on a query outside its preconditions.
+/// `search`: how the grown obstacles are looked up (same result either way; kLinear for
+/// comparisons).
 ConnectivityResult pave_connectivity(const ConnectivityQuery& query,
-                                     const PavingLimits& limits = {});
+                                     const PavingLimits& limits = {},
+                                     ObstacleSearch search = ObstacleSearch::kGrid);
 
 }  // namespace vtt::planning

@@ -5,8 +5,11 @@
 namespace vtt::planning {
 
 BoxWorldValidityChecker::BoxWorldValidityChecker(PlanarBox workspace,
-                                                 std::vector<PlanarBox> obstacles)
-    : workspace_(std::move(workspace)), obstacles_(std::move(obstacles)) {}
+                                                 std::vector<PlanarBox> obstacles,
+                                                 ObstacleSearch search)
+    : workspace_(std::move(workspace)),
+      obstacles_(std::move(obstacles)),
+      index_(obstacles_, search) {}
 
 bool BoxWorldValidityChecker::is_valid(const StateBox& box) const {
   if (is_empty(box)) return false;
@@ -16,12 +19,9 @@ bool BoxWorldValidityChecker::is_valid(const StateBox& box) const {
 bool BoxWorldValidityChecker::is_valid_planar(const Interval& x, const Interval& y) const {
   if (x.is_empty() || y.is_empty()) return false;
   if (!x.subset_of(workspace_(0)) || !y.subset_of(workspace_(1))) return false;
-  for (const PlanarBox& o : obstacles_) {
-    // Disjoint iff strictly separated along one axis; intersects() is false for empty operands,
-    // and an empty obstacle is rejected by the scenario loader.
-    if (x.intersects(o(0)) && y.intersects(o(1))) return false;
-  }
-  return true;
+  // Disjoint iff strictly separated along one axis (closed boxes): for every obstacle o,
+  // !(x.intersects(o(0)) && y.intersects(o(1))); an empty obstacle meets nothing.
+  return !index_.meets_any(x, y);
 }
 
 }  // namespace vtt::planning

@@ -22,3 +22,11 @@ vtt_add_test(planning_paving_test
   LABELS unit
   TIMEOUT 120)
 target_compile_definitions(planning_paving_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The obstacle index against the linear scan, on random worlds and on both shipped maps.
+vtt_add_test(planning_obstacle_index_test
+  SOURCES obstacle_index_test.cpp
+  LIBS vtt::planning vtt::map_io
+  LABELS unit
+  TIMEOUT 120)
+target_compile_definitions(planning_obstacle_index_test PRIVATE VTT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
