@@ -221,6 +221,7 @@ struct Row {
   std::string scenario, tracker;
   double level = 1.0;
   int runs = 0;
+  int time_exit_runs = 0;  // runs outside the box of their time at some point (JSON only)
   int exit_runs = 0, position_exit_runs = 0, collision_runs = 0, goal_runs = 0, success_runs = 0;
   int stopped_outside_goal = 0;   // stopped for the goal, the braked truth outside it
   double outside_goal_max_m = 0;  // by how much, at most
@@ -245,6 +246,7 @@ Row summarise(const std::vector<bc::LoopResult>& rs, const vtt::StateBox& goal_b
     const bool exited = r.measured.pose_exits > 0;
     const bool goal = r.arrived && r.final_in_goal;
     row.exit_runs += exited ? 1 : 0;
+    row.time_exit_runs += r.measured.time_indexed_exits > 0 ? 1 : 0;
     row.position_exit_runs += r.measured.position_exits > 0 ? 1 : 0;
     row.collision_runs += r.measured.collisions > 0 ? 1 : 0;
     row.goal_runs += goal ? 1 : 0;
@@ -352,7 +354,8 @@ std::string json_row(const Row& r) {
   std::ostringstream os;
   os << "{\"scenario\": \"" << r.scenario << "\", \"tracker\": \"" << r.tracker
      << "\", \"level\": " << r.level << ", \"runs\": " << r.runs
-     << ", \"exit_runs\": " << r.exit_runs << ", \"position_exit_runs\": " << r.position_exit_runs
+     << ", \"exit_runs\": " << r.exit_runs << ", \"time_indexed_exit_runs\": " << r.time_exit_runs
+     << ", \"position_exit_runs\": " << r.position_exit_runs
      << ", \"exit_points\": " << r.exit_points << ", \"grid_points\": " << r.points
      << ", \"collision_runs\": " << r.collision_runs << ", \"goal_runs\": " << r.goal_runs
      << ", \"stopped_outside_goal_runs\": " << r.stopped_outside_goal

@@ -23,6 +23,13 @@ void RunMetrics::observe(double t, const Eigen::Vector3d& x) {
   }
   outside_ = pose < 0.0;
   if (position < 0.0) ++m_.position_exits;
+  const std::vector<TubeBox>& boxes = world_.tube.boxes;
+  while (time_lo_ < boxes.size() && boxes[time_lo_].time.upper() < t) ++time_lo_;
+  bool in_time = false;
+  for (std::size_t k = time_lo_; k < boxes.size() && boxes[k].time.lower() <= t && !in_time; ++k) {
+    in_time = boxes[k].time.contains(t) && contains(boxes[k].state, x);
+  }
+  if (!in_time) ++m_.time_indexed_exits;
   bool hit = !world_.workspace(0).contains(x[0]) || !world_.workspace(1).contains(x[1]);
   for (const PlanarBox& o : world_.obstacles) {
     hit = hit || (x[0] > o(0).lower() && x[0] < o(0).upper() && x[1] > o(1).lower() &&

@@ -23,6 +23,10 @@ struct Measured {
   std::uint64_t pose_exits = 0;      ///< points in no tube box (x, y, theta)
   std::uint64_t position_exits = 0;  ///< points in no tube box's (x, y) projection
   std::uint64_t collisions = 0;      ///< points inside an obstacle or outside the workspace
+  /// Points outside every tube box whose time interval holds the point's time (the planner's
+  /// clock, t = 0 at the start; after the tube's last time no box holds t): how far a tracker is
+  /// from following the tube in time, not only in space.
+  std::uint64_t time_indexed_exits = 0;
   /// Smallest signed position margin to the tube's boundary [m] (negative: outside).
   double min_position_margin = 1e300;
   double first_exit_s = -1.0;         ///< time of the first pose exit [s], or -1
@@ -49,6 +53,7 @@ class RunMetrics {
   double path_every_s_;
   double next_path_s_ = 0.0;
   std::size_t pose_hint_ = 0, position_hint_ = 0;
+  std::size_t time_lo_ = 0;  // first box whose time interval does not end before t
   bool outside_ = false;
   Measured m_;
 };

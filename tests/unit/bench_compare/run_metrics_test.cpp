@@ -60,5 +60,16 @@ TEST(RunMetrics, ATrajectoryInsideHasNoExitAndItsMargin) {
   EXPECT_TRUE(m.measured().path.empty());
 }
 
+TEST(RunMetrics, TimeIndexedExitsUseTheBoxOfThePointsTime) {
+  const World w = two_boxes();  // box 0 holds t in [0, 2], box 1 t in [1, 3]
+  RunMetrics m(w);
+  m.observe(0.5, {0.5, 0.5, 0.0});  // box 0 at its time: in
+  m.observe(1.5, {2.5, 0.5, 0.0});  // box 1 at its time: in
+  m.observe(2.5, {0.5, 0.5, 0.0});  // box 0's place after its time, not in box 1: out in time
+  m.observe(3.5, {2.5, 0.5, 0.0});  // box 1's place after the tube's last time: out in time
+  EXPECT_EQ(m.measured().pose_exits, 0U);
+  EXPECT_EQ(m.measured().time_indexed_exits, 2U);
+}
+
 }  // namespace
 }  // namespace vtt::bench_compare
