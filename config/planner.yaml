@@ -16,4 +16,4 @@
     # /vtt/pose; a goal outside the workspace or in an obstacle is refused (log, /diagnostics).
     goal_source: scenario            # scenario | topic
     goal_tolerance_m: 0.3            # goal box = position +- this in x and y
-    goal_heading_tolerance_rad: .inf # any heading
+    # goal_heading_tolerance_rad: 0.2  # heading = the goal's yaw +- this; unset: any heading

@@ -5,7 +5,8 @@
 vtt_add_library(node_runtime
   SOURCES
     node_command_line.cpp
+    map_message.cpp
     node_main.cpp
     tube_message.cpp
     wire_time.cpp
-  PUBLIC_LIBS vtt::ros2_graph vtt::scenario vtt::dds_transport vtt::config vtt::messages)
+  PUBLIC_LIBS vtt::ros2_graph vtt::scenario vtt::dds_transport vtt::config vtt::messages vtt::map)

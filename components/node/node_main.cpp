@@ -28,9 +28,9 @@ std::string common_help(const std::string& name) {
 Topic names are relative ROS names, shown here in the default namespace: with
 `--ros-args -r __ns:=/robot1` they are /robot1/vtt/...; /diagnostics stays absolute.
 
-Without --params-file the node reads its shipped config/)" +
-         name + R"(.yaml (share/vtt/config/ when
-installed): its values are the defaults.)";
+Without --params-file the node reads its shipped config/timing.yaml (the timing all nodes
+share) and config/)" +
+         name + R"(.yaml (share/vtt/config/ when installed): their values are the defaults.)";
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 ///                           a goal to plan for, as rviz's "2D Goal Pose" publishes it
 ///  - /vtt/pose (read)       vtt_msgs/StateEnclosure (QoS "pose"), with goal_source: topic:
 ///                           the robot's enclosure, the start of the next plan
+///  - /map (read)            nav_msgs/OccupancyGrid (QoS "map"), with map_source: topic: the
+///                           obstacles (occupied and unknown cells) and the workspace
 ///  - /diagnostics           diagnostic_msgs/DiagnosticArray, one status named after the node
 ///                           ("/planner") with the keys below
 #include <string_view>
@@ -22,6 +24,7 @@ using node::kDiagnosticsTopic;
 using node::kPoseTopic;
 using node::kTubeTopic;
 inline constexpr std::string_view kGoalTopic = "goal_pose";  ///< relative, as Nav2's
+inline constexpr std::string_view kMapTopic = "map";         ///< relative, as Nav2's
 inline constexpr std::string_view kMarkersTopic = "vtt/planner/markers";
 
 namespace status_key {

@@ -23,13 +23,15 @@ class DdsPlanPublisher final : public PlanPublisher, public GoalInbox {
   /// Creates the participant and the writers, their topics resolved by `identity` (which should
   /// name the same node as `options`); with `serve_goals` also the readers of goal_pose
   /// (geometry_msgs/PoseStamped, QoS "goal": /goal_pose in the default namespace, as rviz
-  /// publishes it) and of vtt/pose (the robot's enclosure, QoS "pose"). Throws
+  /// publishes it) and of vtt/pose (the robot's enclosure, QoS "pose"); with `read_map` the
+  /// reader of map (nav_msgs/OccupancyGrid, QoS "map": /map, as nav2_map_server). Throws
   /// std::runtime_error when DDS refuses, std::out_of_range when a QoS profile is missing.
   DdsPlanPublisher(const dds::ParticipantOptions& options, const config::NodeIdentity& identity,
-                   const dds::QosProfiles& qos, bool serve_goals = false);
+                   const dds::QosProfiles& qos, bool serve_goals = false, bool read_map = false);
 
   std::optional<msg::PoseStamped> take_goal() override;
   std::optional<msg::StateEnclosure> latest_pose() override;
+  std::optional<msg::OccupancyGrid> take_map() override;
 
   void publish_tube(const msg::Tube& tube) override { tube_.write(tube); }
   void publish_markers(const msg::MarkerArray& markers) override { markers_.write(markers); }
@@ -54,6 +56,8 @@ class DdsPlanPublisher final : public PlanPublisher, public GoalInbox {
   std::mutex mutex_;  // guards goal_ and pose_, written by the readers' callbacks
   std::optional<msg::PoseStamped> goal_;
   std::optional<msg::StateEnclosure> pose_;
+  std::optional<msg::OccupancyGrid> map_;
+  std::optional<dds::Reader<msg::OccupancyGrid>> map_reader_;
   std::optional<dds::Reader<msg::PoseStamped>> goal_reader_;
   std::optional<dds::Reader<msg::StateEnclosure>> pose_reader_;
 };

@@ -23,7 +23,9 @@ alive until SIGINT/SIGTERM (or exit_after_s) so the tube remains available.
 With -p goal_source:=topic it plans for each goal received on /goal_pose instead
 (geometry_msgs/PoseStamped, rviz's "2D Goal Pose"; goal box = position +- goal_tolerance_m),
 from the robot's latest enclosure on /vtt/pose; a goal outside the workspace or in an obstacle is
-refused (log and /diagnostics) and nothing is published.
+refused (log and /diagnostics) and nothing is published. With -p map_source:=topic the
+obstacles and the workspace come from /map (nav_msgs/OccupancyGrid, e.g. vtt_map_server;
+occupied and unknown cells are obstacles), replaced by each new map.
 
 Usage: vtt_planner [--scenario FILE] [--save-tube FILE] [--dry-run]
                    [--dds fastdds|cyclonedds] [--domain ID] [--dds-config FILE]
@@ -52,7 +54,8 @@ int run(const vtt::node::NodeCommandLine& command_line) {
     publisher = std::make_unique<vtt::planner_node::DdsPlanPublisher>(
         command_line.participant, command_line.identity,
         vtt::dds::load_qos_profiles(settings.qos_file),
-        settings.goal_source == vtt::planner_node::PlannerSettings::GoalSource::kTopic);
+        settings.goal_source == vtt::planner_node::PlannerSettings::GoalSource::kTopic,
+        settings.map_source == vtt::planner_node::PlannerSettings::MapSource::kTopic);
   }
   vtt::planner_node::PlannerNode node(settings, scenario,
                                       command_line.identity.fully_qualified_name(), publisher.get(),

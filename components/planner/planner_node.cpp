@@ -1,12 +1,17 @@
 #include "planner/planner_node.hpp"
 
 #include <chrono>
+#include <optional>
 #include <ostream>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
+#include "core/map/grid_boxes.hpp"
 #include "core/planning/box_rrt.hpp"
 #include "core/planning/tube_check.hpp"
+#include "node/map_message.hpp"
 #include "node/tube_message.hpp"
 #include "node/wire_time.hpp"
 #include "planner/goal_request.hpp"
@@ -95,9 +100,37 @@ const planning::PlanResult& PlannerNode::plan_problem(const Scenario& problem, s
   return result_;
 }
 
+bool PlannerNode::apply_map(const msg::OccupancyGrid& map, std::ostream& out, std::ostream& err) {
+  try {
+    const map::MapBoxes boxes = map::map_boxes(node::grid_from_message(map));
+    scenario_.workspace = boxes.workspace;
+    scenario_.obstacles = boxes.obstacles;
+  } catch (const std::invalid_argument& e) {
+    err << "planner: map refused: " << e.what() << '\n';
+    result_.message = std::string("map refused: ") + e.what();
+    return false;
+  }
+  have_map_ = true;
+  out << "planner: map " << map.info.width << " x " << map.info.height << " cells of "
+      << map.info.resolution << " m: " << scenario_.obstacles.size() << " obstacle boxes\n";
+  if (publisher_ != nullptr) {
+    publisher_->publish_markers(scene_markers(
+        scenario_, Tube{}, node::time_from_ns(node::wall_clock_ns()), settings_.frame_id));
+  }
+  return true;
+}
+
 int PlannerNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err) {
   if (settings_.goal_source == PlannerSettings::GoalSource::kTopic && inbox_ != nullptr) {
     return serve(stop, out, err);
+  }
+  if (settings_.map_source == PlannerSettings::MapSource::kTopic && inbox_ != nullptr) {
+    out << "planner: waiting for a map on /map\n";
+    while (!have_map_ && !stop.load()) {
+      if (std::optional<msg::OccupancyGrid> m = inbox_->take_map()) apply_map(*m, out, err);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!have_map_) return kExitNoTube;
   }
   plan(out, err);
   const bool solved = result_.status == planning::PlannerStatus::kSolved;
@@ -138,9 +171,18 @@ int PlannerNode::serve(const std::atomic<bool>& stop, std::ostream& out, std::os
   out << "planner: scenario '" << scenario_.name << "': waiting for goals on /goal_pose\n";
   std::string state = "waiting for a goal";
   auto next_status = Clock::now();
+  const bool needs_map = settings_.map_source == PlannerSettings::MapSource::kTopic;
   while (!stop.load()) {
+    if (needs_map) {
+      if (std::optional<msg::OccupancyGrid> m = inbox_->take_map()) {
+        if (!apply_map(*m, out, err)) state = "map refused";
+      }
+    }
     if (std::optional<msg::PoseStamped> goal_pose = inbox_->take_goal()) {
-      const GoalDecision decision = goal_from_pose(*goal_pose, scenario_, goal_settings);
+      const GoalDecision decision =
+          needs_map && !have_map_
+              ? GoalDecision{std::nullopt, "no map yet (map_source: topic, nothing on /map)"}
+              : goal_from_pose(*goal_pose, scenario_, goal_settings);
       if (!decision.goal) {
         err << "planner: goal refused: " << decision.refusal << '\n';
         result_.message = decision.refusal;

@@ -44,6 +44,10 @@ class PlannerNode {
   /// for the next goal. Returns kExitTube.
   int serve(const std::atomic<bool>& stop, std::ostream& out, std::ostream& err);
 
+  /// map_source topic: the map's workspace and obstacle boxes (core/map) replace the scenario's;
+  /// false (the reason on `err`, the old ones kept) for a map the planner cannot use (rotated).
+  bool apply_map(const msg::OccupancyGrid& map, std::ostream& out, std::ostream& err);
+
   /// Plans `problem` (the scenario with another start and goal) as plan() does.
   const planning::PlanResult& plan_problem(const Scenario& problem, std::ostream& out,
                                            std::ostream& err);
@@ -62,6 +66,7 @@ class PlannerNode {
   std::string node_name_;
   PlanPublisher* publisher_;
   GoalInbox* inbox_;
+  bool have_map_ = false;
   planning::PlanResult result_;
   double plan_ms_ = 0;
 };

@@ -38,6 +38,10 @@ const Table& table() {
                      {{"scenario", S::GoalSource::kScenario}, {"topic", S::GoalSource::kTopic}},
                      "plan the scenario's goal once, or each goal on /goal_pose\n"
                      "(geometry_msgs/PoseStamped, rviz's 2D Goal Pose) from the robot's pose"),
+       Table::choice("map_source", &S::map_source,
+                     {{"scenario", S::MapSource::kScenario}, {"topic", S::MapSource::kTopic}},
+                     "obstacles and workspace from the scenario, or from /map\n"
+                     "(nav_msgs/OccupancyGrid: occupied and unknown cells are obstacles)"),
        Table::number("goal_tolerance_m", &S::goal_tolerance_m, config::positive_up_to(1e6), "m",
                      "/goal_pose: goal box = position +- this in x and y"),
        Table::number("goal_heading_tolerance_rad", &S::goal_heading_tolerance_rad,

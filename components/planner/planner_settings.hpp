@@ -28,6 +28,11 @@ struct PlannerSettings {
   /// Where goals come from: the scenario (plan once at start) or /goal_pose (plan for each
   /// goal received, from the robot's latest pose enclosure once one arrived).
   enum class GoalSource { kScenario, kTopic } goal_source = GoalSource::kScenario;
+  /// Where the workspace and the obstacles come from: the scenario, or /map (a
+  /// nav_msgs/OccupancyGrid, e.g. from vtt_map_server: occupied and unknown cells are obstacles,
+  /// the map's extent the workspace; each new map replaces them). With topic nothing is planned
+  /// before the first map.
+  enum class MapSource { kScenario, kTopic } map_source = MapSource::kScenario;
   double goal_tolerance_m = 0.3;  ///< /goal_pose: half-width of the goal box in x and y
   /// /goal_pose: half-width of the heading interval; infinite (the default): any heading.
   double goal_heading_tolerance_rad = std::numeric_limits<double>::infinity();

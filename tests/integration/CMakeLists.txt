@@ -9,6 +9,7 @@ if(TARGET vtt::plant_node)
 endif()
 if(TARGET vtt::planner_node)
   add_subdirectory(planner)
+  add_subdirectory(map)  # map server -> /map -> planner
 endif()
 if(TARGET vtt::tracker_node)
   add_subdirectory(tracker)

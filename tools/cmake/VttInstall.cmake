@@ -23,7 +23,7 @@ set(_vtt_public_header_dirs
   core config scenario dds/messages dds/transport ros2)
 # (vtt_plant_exe is the target of the program vtt_plant.)
 set(_vtt_programs
-  vtt_planner vtt_tracker vtt_plant_exe vtt_launch vtt_demo vtt_ros vtt_bag vtt_figure5)
+  vtt_planner vtt_tracker vtt_plant_exe vtt_map_server vtt_launch vtt_demo vtt_ros vtt_bag vtt_figure5)
 
 # The package that defines each imported target the exported libraries link, as vttConfig.cmake
 # must find it (find_dependency arguments).

@@ -91,6 +91,22 @@ msg::StateStamped make_sample(int i) {
   return {header(i, "map"), value(i, 1), -value(i, 2), value(i, 3) - 3.0};
 }
 
+template <>
+msg::OccupancyGrid make_sample(int i) {
+  msg::OccupancyGrid g;
+  int k = 0;
+  detail::fill_sample("", g, i, k);  // every field, then the ones validation relates
+  g.info.resolution = 0.05F + static_cast<float>(i) * 0.01F;
+  g.info.width = static_cast<std::uint32_t>(3 + i);
+  g.info.height = static_cast<std::uint32_t>(2 + i % 3);
+  g.info.origin.orientation = {0.0, 0.0, 0.0, 1.0};
+  g.data.resize(std::size_t{g.info.width} * g.info.height);
+  for (std::size_t c = 0; c < g.data.size(); ++c) {
+    g.data[c] = static_cast<std::int8_t>(c % 3 == 0 ? -1 : c % 3 == 1 ? 0 : 100);
+  }
+  return g;
+}
+
 msg::Tube make_large_tube(int index, std::size_t boxes) { return tube(index, boxes); }
 
 namespace {

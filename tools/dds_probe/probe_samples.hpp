@@ -72,6 +72,8 @@ template <>
 msg::Command make_sample(int index);
 template <>
 msg::StateStamped make_sample(int index);
+template <>
+msg::OccupancyGrid make_sample(int index);
 
 /// A tube with `boxes` boxes (valid time chain), for large-sample tests (~128 bytes per box).
 msg::Tube make_large_tube(int index, std::size_t boxes);

@@ -16,6 +16,8 @@ inline constexpr std::size_t kMaxTubeBoxes = 200'000;
 inline constexpr std::size_t kMaxTubeObstacles = 100'000;
 /// Most steps in a Command's validated enclosure.
 inline constexpr std::size_t kMaxCommandEnclosureSteps = 100'000;
+/// Most cells an OccupancyGrid may carry: 10^8 (10 km x 10 km at 1 m, 500 m x 500 m at 5 cm).
+inline constexpr std::uint64_t kMaxMapCells = 100'000'000;
 /// Nanosecond fields of Time and Duration must be below this (ROS 2 normalised form).
 inline constexpr std::uint32_t kNanosecondsPerSecond = 1'000'000'000;
 

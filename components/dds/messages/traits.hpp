@@ -18,6 +18,9 @@ std::optional<std::string> validate(const Command& m);
 std::optional<std::string> validate(const StateStamped& m);
 /// A log record: its level is one of the five of rcl_interfaces/msg/Log, no text holds a NUL.
 std::optional<std::string> validate(const Log& m);
+/// A map: finite resolution > 0 and origin, a rotation about z, width x height cells (at most
+/// kMaxMapCells), the data exactly that many.
+std::optional<std::string> validate(const OccupancyGrid& m);
 template <class T>
 std::optional<std::string> validate(const T&) {
   return std::nullopt;

@@ -273,4 +273,35 @@ std::optional<std::string> validate(const Log& m) {
   return std::nullopt;
 }
 
+std::optional<std::string> validate(const OccupancyGrid& m) {
+  if (auto p = check_header(m.header)) {
+    return p;
+  }
+  const MapMetaData& info = m.info;
+  if (!(std::isfinite(info.resolution) && info.resolution > 0)) {
+    return "info.resolution: " + show(info.resolution) + " is not a finite number > 0";
+  }
+  const Point& o = info.origin.position;
+  const Quaternion& q = info.origin.orientation;
+  for (const auto& [field, v] :
+       {std::pair{"info.origin.position.x", o.x}, std::pair{"info.origin.position.y", o.y},
+        std::pair{"info.origin.position.z", o.z}, std::pair{"info.origin.orientation.x", q.x},
+        std::pair{"info.origin.orientation.y", q.y}, std::pair{"info.origin.orientation.z", q.z},
+        std::pair{"info.origin.orientation.w", q.w}}) {
+    if (auto p = check_finite(field, v)) {
+      return p;
+    }
+  }
+  const std::uint64_t cells = std::uint64_t{info.width} * std::uint64_t{info.height};
+  if (cells > kMaxMapCells) {
+    return "info: " + std::to_string(info.width) + " x " + std::to_string(info.height) +
+           " cells exceed the limit of " + std::to_string(kMaxMapCells);
+  }
+  if (m.data.size() != cells) {
+    return "data: " + std::to_string(m.data.size()) + " cells for a " + std::to_string(info.width) +
+           " x " + std::to_string(info.height) + " map";
+  }
+  return std::nullopt;
+}
+
 }  // namespace vtt::msg

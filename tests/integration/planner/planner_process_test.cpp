@@ -16,6 +16,7 @@
 #include "core/planning/tube_check.hpp"
 #include "dds/transport/participant.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "planner_test_support.hpp"
 #include "ros2/graph/rosout_log.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/tube_file.hpp"
@@ -192,23 +193,8 @@ TEST_P(PlannerOverDds, PublishesItsLogOnRosout) {
       got, [](const msg::Log& l) { return l.msg.find("solved in") != std::string::npos; }));
 }
 
-/// Polls `done` every 20 ms for up to `seconds`; true once it holds.
-template <class F>
-bool eventually(F done, int seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
-
-msg::PoseStamped goal_pose(double x, double y) {
-  msg::PoseStamped g;
-  g.header.frame_id = "map";
-  g.pose.position = {x, y, 0.0};
-  return g;  // identity orientation (w = 1)
-}
+using ::vtt::testing::eventually;
+using ::vtt::testing::goal_pose;
 
 // goal_source: topic, as a ROS 2 user drives it: goals from rviz on /goal_pose, the robot's pose
 // enclosure on /vtt/pose. A goal in an obstacle is refused (log and /diagnostics, no tube); a

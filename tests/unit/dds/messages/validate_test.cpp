@@ -188,3 +188,36 @@ TEST(Validate, StateStampedMustBeFinite) {
 
 }  // namespace
 }  // namespace vtt::msg
+
+namespace vtt::msg {
+namespace {
+
+OccupancyGrid small_map() {
+  OccupancyGrid m;
+  m.header.frame_id = "map";
+  m.info.resolution = 0.05F;
+  m.info.width = 3;
+  m.info.height = 2;
+  m.data = {0, 100, -1, 0, 0, 100};
+  return m;
+}
+
+TEST(Validate, OccupancyGridNamesTheFieldAndTheValue) {
+  EXPECT_EQ(validate(small_map()), std::nullopt);
+  OccupancyGrid short_data = small_map();
+  short_data.data.pop_back();
+  EXPECT_EQ(validate(short_data), "data: 5 cells for a 3 x 2 map");
+  OccupancyGrid zero = small_map();
+  zero.info.resolution = 0.0F;
+  EXPECT_EQ(validate(zero), "info.resolution: 0 is not a finite number > 0");
+  OccupancyGrid nan = small_map();
+  nan.info.origin.position.y = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(validate(nan), "info.origin.position.y: nan is not a finite number");
+  OccupancyGrid huge = small_map();
+  huge.info.width = 100'000;
+  huge.info.height = 100'000;
+  EXPECT_EQ(validate(huge), "info: 100000 x 100000 cells exceed the limit of 100000000");
+}
+
+}  // namespace
+}  // namespace vtt::msg
