@@ -5,4 +5,5 @@ vtt_add_library(scenario
     planner_params_loader.cpp
     scenario_loader.cpp
     tube_file.cpp
-  PUBLIC_LIBS vtt::planning vtt::config)
+  PUBLIC_LIBS vtt::planning vtt::config
+  PRIVATE_LIBS vtt::map_io)

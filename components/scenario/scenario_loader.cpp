@@ -1,10 +1,17 @@
 #include "scenario/scenario_loader.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <system_error>
+#include <utility>
 
 #include "config/scalar_text.hpp"
 #include "config/yaml_loader.hpp"
+#include "core/map/grid_boxes.hpp"
+#include "map_io/map_file.hpp"
 #include "scenario/directed_read.hpp"
 #include "scenario/planner_params_loader.hpp"
 
@@ -125,12 +132,35 @@ void check_placement(const ConfigNode& root, std::string_view key, const Scenari
   }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const PlanarBox& o = s.obstacles[i];
-    if (within(xy(0), o(0)) && within(xy(1), o(1))) {
-      const ConfigNode obstacle = root.at("obstacles").at(i);
-      node.fail(what + " (" + show(xy) + ") lies inside obstacles[" + std::to_string(i) + "] (" +
-                show(o) + ", line " + std::to_string(obstacle.location().line) + ")");
+    if (!within(xy(0), o(0)) || !within(xy(1), o(1))) continue;
+    if (const std::optional<ConfigNode> map = root.find("map")) {
+      node.fail(what + " (" + show(xy) + ") lies inside obstacle box " + std::to_string(i) + " (" +
+                show(o) + ") of the map " + map->as_string());
     }
+    const ConfigNode obstacle = root.at("obstacles").at(i);
+    node.fail(what + " (" + show(xy) + ") lies inside obstacles[" + std::to_string(i) + "] (" +
+              show(o) + ", line " + std::to_string(obstacle.location().line) + ")");
   }
+}
+
+// `map: FILE` (a Nav2 map_server YAML, relative to the scenario file): the workspace is the
+// map's extent, the obstacles its occupied and unknown cells as boxes (core/map/README.md).
+void read_map(const ConfigNode& node, Scenario& s) {
+  const std::filesystem::path written = node.as_string();
+  const std::filesystem::path path = std::filesystem::path(node.file()).parent_path() / written;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    node.fail("map file " + path.string() + " not found");
+  }
+  const map_io::MapFile file = map_io::load_map(path);  // its own errors name the map file
+  map::MapBoxes boxes;
+  try {
+    boxes = map::map_boxes(file.grid);
+  } catch (const std::invalid_argument& e) {  // a rotated map, a bad resolution
+    node.fail("map " + path.string() + ": " + e.what());
+  }
+  s.workspace = boxes.workspace;
+  s.obstacles = std::move(boxes.obstacles);
 }
 
 }  // namespace
@@ -151,14 +181,25 @@ std::string_view mode_name(planning::NodeBoxMode mode) {
 }
 
 Scenario scenario_from(const ConfigNode& root) {
-  root.expect_only({"name", "workspace", "obstacles", "initial", "goal", "controls", "disturbance",
-                    "sensor", "tracking_margin", "planner"});
+  root.expect_only({"name", "map", "workspace", "obstacles", "initial", "goal", "controls",
+                    "disturbance", "sensor", "tracking_margin", "planner"});
   Scenario s;
   s.name = root.required<std::string>("name");
-  // The direction of every number: the header's table.
-  s.workspace = planar_box(root.at("workspace"), Direction::kInward);
-  for (const ConfigNode& o : root.at("obstacles").elements()) {
-    s.obstacles.push_back(planar_box(o, Direction::kOutward));
+  if (const std::optional<ConfigNode> map = root.find("map")) {
+    for (const std::string_view key : {"workspace", "obstacles"}) {
+      if (const std::optional<ConfigNode> other = root.find(key)) {
+        other->fail(std::string(key) +
+                    " cannot be combined with map: the map gives the workspace (its extent) and "
+                    "the obstacles (its occupied and unknown cells)");
+      }
+    }
+    read_map(*map, s);
+  } else {
+    // The direction of every number: the header's table.
+    s.workspace = planar_box(root.at("workspace"), Direction::kInward);
+    for (const ConfigNode& o : root.at("obstacles").elements()) {
+      s.obstacles.push_back(planar_box(o, Direction::kOutward));
+    }
   }
   s.initial = state_box(root.at("initial"), Direction::kOutward);
   s.goal = state_box(root.at("goal"), Direction::kInward);

@@ -8,6 +8,10 @@
 ///   workspace: {x: [0, 10], y: [0, 10]}
 ///   obstacles:                                  # axis-aligned boxes, may be empty: []
 ///     - {x: [2.5, 3.5], y: [0, 6]}
+///   # or, in place of workspace and obstacles (an error with either of them):
+///   map: ../maps/depot.yaml    # Nav2 map_server YAML, relative to this file: workspace = the
+///                              # map's extent (rounded inward), obstacles = its occupied and
+///                              # unknown cells as boxes (rounded outward; core/map/README.md)
 ///   initial: {x: [0.9, 1.1], y: [0.9, 1.1], theta: [1.5207963267948965, 1.6207963267948966]}
 ///   goal: {x: [8, 9.5], y: [0.5, 2.5], theta: any}   # theta: any, or [lower, upper]
 ///   controls: {v: [0.2, 1.0], u: [-1, 1]}            # commanded bounds, v > 0

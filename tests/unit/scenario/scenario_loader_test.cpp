@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +15,9 @@
 #include "../core/planning/reference_scenario.hpp"
 #include "config/config_error.hpp"
 #include "config/yaml_loader.hpp"
+#include "core/map/grid_boxes.hpp"
 #include "decimal_oracle.hpp"
+#include "map_io/map_file.hpp"
 
 namespace vtt::scenario {
 namespace {
@@ -159,7 +162,8 @@ TEST(ScenarioLoader, DecimalsLoadOnTheSafeSide) {
 }
 
 TEST(ScenarioLoader, EveryShippedScenarioLoads) {
-  for (const char* name : {"reference", "narrow_passage", "unsolvable", "start_in_collision"}) {
+  for (const char* name :
+       {"reference", "narrow_passage", "unsolvable", "start_in_collision", "depot"}) {
     EXPECT_NO_THROW(load_scenario(kScenarios / (std::string(name) + ".yaml"))) << name;
   }
 }
@@ -218,6 +222,63 @@ TEST(ScenarioLoader, BadFilesSayWhereAndWhat) {
     EXPECT_NE(message.find(c.expect), std::string::npos) << c.to << " -> " << message;
     EXPECT_NE(message.find("bad.yaml:"), std::string::npos) << message;
     if (std::getenv("VTT_SHOW_ERRORS") != nullptr) std::printf("%s\n", message.c_str());
+  }
+}
+
+TEST(ScenarioLoader, MapGivesWorkspaceAndObstacles) {
+  const Scenario s = load_scenario(kScenarios / "depot.yaml");
+  const map::MapBoxes boxes =
+      map::map_boxes(map_io::load_map(kScenarios / "../maps/depot.yaml").grid);
+  EXPECT_EQ(s.obstacles.size(), 1200u);
+  ASSERT_EQ(s.obstacles.size(), boxes.obstacles.size());
+  EXPECT_TRUE(s.workspace == boxes.workspace);
+  for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+    EXPECT_TRUE(s.obstacles[k] == boxes.obstacles[k]) << k;
+  }
+}
+
+// The depot scenario's text with `from` replaced by `to`, loaded as if it were a file next to it
+// (so that its map path resolves); the ConfigError's message.
+std::string map_error_for(const std::string& from, const std::string& to) {
+  std::ifstream in(kScenarios / "depot.yaml");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  try {
+    scenario_from(config::parse_yaml_text(text, (kScenarios / "bad.yaml").string()));
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScenarioLoader, MapErrorsSayWhereAndWhat) {
+  const std::string map_line = "map: ../maps/depot.yaml";
+  const Scenario s = load_scenario(kScenarios / "depot.yaml");
+  const PlanarBox& wall = *std::max_element(
+      s.obstacles.begin(), s.obstacles.end(), [](const PlanarBox& a, const PlanarBox& b) {
+        return a(0).width() * a(1).width() < b(0).width() * b(1).width();
+      });
+  std::ostringstream inside;
+  inside << std::setprecision(17) << "initial: {x: [" << wall(0).mid() << ", " << wall(0).mid()
+         << "], y: [" << wall(1).mid() << ", " << wall(1).mid() << "]";
+  struct Case {
+    std::string from, to, expect;
+  };
+  const Case cases[] = {
+      {map_line, map_line + "\nobstacles: []", "obstacles cannot be combined with map"},
+      {map_line, map_line + "\nworkspace: {x: [0, 10], y: [0, 10]}",
+       "workspace cannot be combined with map"},
+      {map_line, "map: ../maps/no_such.yaml", "no_such.yaml not found"},
+      {"initial: {x: [1.9, 2.1], y: [1.9, 2.1]", inside.str(), "of the map ../maps/depot.yaml"},
+  };
+  for (const Case& c : cases) {
+    const std::string message = map_error_for(c.from, c.to);
+    EXPECT_NE(message.find(c.expect), std::string::npos) << c.to << " -> " << message;
+    EXPECT_NE(message.find("bad.yaml:"), std::string::npos) << message;
   }
 }
 
