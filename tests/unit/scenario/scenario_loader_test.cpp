@@ -168,9 +168,11 @@ TEST(ScenarioLoader, EveryShippedScenarioLoads) {
   }
 }
 
-// Replaces `from` by `to` in the reference text and returns the ConfigError's message.
-std::string error_for(const std::string& from, const std::string& to) {
-  std::ifstream in(kScenarios / "reference.yaml");
+// Replaces `from` by `to` in the text of the shipped scenario `shipped`, loads it as the file
+// `as` and returns the ConfigError's message.
+std::string edited_error(const std::string& shipped, const std::string& as, const std::string& from,
+                         const std::string& to) {
+  std::ifstream in(kScenarios / shipped);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   std::string text = buffer.str();
@@ -178,11 +180,16 @@ std::string error_for(const std::string& from, const std::string& to) {
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
   try {
-    scenario_from(config::parse_yaml_text(text, "bad.yaml"));
+    scenario_from(config::parse_yaml_text(text, as));
   } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "no error";
+}
+
+// The same on the reference scenario.
+std::string error_for(const std::string& from, const std::string& to) {
+  return edited_error("reference.yaml", "bad.yaml", from, to);
 }
 
 TEST(ScenarioLoader, BadFilesSayWhereAndWhat) {
@@ -240,19 +247,7 @@ TEST(ScenarioLoader, MapGivesWorkspaceAndObstacles) {
 // The depot scenario's text with `from` replaced by `to`, loaded as if it were a file next to it
 // (so that its map path resolves); the ConfigError's message.
 std::string map_error_for(const std::string& from, const std::string& to) {
-  std::ifstream in(kScenarios / "depot.yaml");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-  try {
-    scenario_from(config::parse_yaml_text(text, (kScenarios / "bad.yaml").string()));
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
+  return edited_error("depot.yaml", (kScenarios / "bad.yaml").string(), from, to);
 }
 
 TEST(ScenarioLoader, MapErrorsSayWhereAndWhat) {
