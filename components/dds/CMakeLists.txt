@@ -53,4 +53,6 @@ vtt_add_library(dds
     transport/participant.cpp
     transport/type_user_data.cpp  # endpoint USER_DATA typehash (ROS 2 Iron+), from vtt::ros2
   PUBLIC_LIBS vtt::dds_transport
-  PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds vtt::ros2)
+  PRIVATE_LIBS vtt::dds_fastdds vtt::dds_cyclonedds vtt::ros2
+    # serialize/deserialize (transport/cdr.hpp): the vendors' CDR, without their generated headers
+    $<LINK_ONLY:vtt::dds_fastdds_types> $<LINK_ONLY:vtt::dds_cyclonedds_types>)

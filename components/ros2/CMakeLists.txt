@@ -1,9 +1,8 @@
 # What makes ROS 2 tools see vtt as ROS 2 nodes, without depending on ROS 2, by layer:
-#   interfaces/  below the transport (vtt::dds links it for the type hash in USER_DATA): the
-#                .msg texts (embedded at build time), parsed specs, rosbag2 schemas, REP 2011
-#                type hashes, CDR decoding of any known type into a value tree (YAML, JSON)
+#   interfaces/  below the transport (vtt::dds links it for the USER_DATA type hash): .msg texts
+#                (embedded at build time), specs, rosbag2 schemas, type hashes, CDR decoding
 #   mcap/        the MCAP file format, no DDS
-#   graph/, bridge/, bag/  above the transport (vtt::dds): node graph, raw endpoints, rosbag2
+#   graph/, bridge/, bag/  above the transport: node graph, raw endpoints, rosbag2
 find_package(OpenSSL REQUIRED COMPONENTS Crypto GLOBAL)
 
 # One entry per type of idl/CMakeLists.txt: vtt_msgs from idl/vtt_msgs/msg, the standard types
@@ -24,13 +23,12 @@ foreach(type IN LISTS VTT_IDL_TYPES)
 endforeach()
 list(LENGTH _vtt_msg_files _vtt_msg_count)
 set(_vtt_msg_cpp "${CMAKE_CURRENT_BINARY_DIR}/generated/message_definitions_data.cpp")
-set(_vtt_embed "${CMAKE_CURRENT_SOURCE_DIR}/interfaces/embed_msg_definitions.cmake")
 string(REPLACE ";" "|" _vtt_msg_entries_arg "${_vtt_msg_entries}")  # "|": no list escaping
 add_custom_command(
   OUTPUT "${_vtt_msg_cpp}"
   COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${_vtt_msg_cpp}" "-DENTRIES=${_vtt_msg_entries_arg}"
-          -P "${_vtt_embed}"
-  DEPENDS ${_vtt_msg_files} "${_vtt_embed}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/interfaces/embed_msg_definitions.cmake"
+  DEPENDS ${_vtt_msg_files} "${CMAKE_CURRENT_SOURCE_DIR}/interfaces/embed_msg_definitions.cmake"
   COMMENT "Embedding ${_vtt_msg_count} .msg definitions"
   VERBATIM)
 
@@ -67,18 +65,12 @@ vtt_add_library(ros2_bag
   PRIVATE_LIBS yaml-cpp)
 
 # vtt::ros2_graph: ros_discovery_info and /rosout for a node, and the ROS 2 view of the DDS graph.
-if(TARGET vtt::dds)
-  vtt_add_library(ros2_graph
-    SOURCES
-      graph/node_graph.cpp
-      graph/rosout_log.cpp
-      graph/ros_graph.cpp
-    PUBLIC_LIBS vtt::dds vtt::ros2 vtt::config)
-endif()
+vtt_add_library(ros2_graph
+  SOURCES
+    graph/node_graph.cpp
+    graph/rosout_log.cpp
+    graph/ros_graph.cpp
+  PUBLIC_LIBS vtt::dds vtt::ros2 vtt::config)
 
 # vtt::ros2_bridge: readers/writers chosen by ROS type name, carrying CDR bytes (bag, vtt_ros).
-if(TARGET vtt::dds)
-  vtt_add_library(ros2_bridge
-    SOURCES bridge/raw_endpoints.cpp
-    PUBLIC_LIBS vtt::dds)
-endif()
+vtt_add_library(ros2_bridge SOURCES bridge/raw_endpoints.cpp PUBLIC_LIBS vtt::dds)

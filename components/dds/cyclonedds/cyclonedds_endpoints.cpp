@@ -1,13 +1,8 @@
 // The Cyclone DDS backend's entry points (dds/transport/backend.hpp), instantiated for every
 // transported message type.
-#include <cstdint>
-#include <span>
-#include <vector>
-
 #include "dds/cyclonedds/cyclonedds_participant.hpp"
 #include "dds/cyclonedds/cyclonedds_reader.hpp"
 #include "dds/cyclonedds/cyclonedds_writer.hpp"
-#include "dds/cyclonedds/types/cdr.hpp"
 #include "dds/transport/backend_definitions.hpp"
 #include "dds/transport/message_types.hpp"
 
@@ -16,16 +11,7 @@ namespace vtt::dds::detail {
 template <>
 struct BackendTypes<Vendor::kCycloneDds>
     : BackendTypeSet<cyclonedds::CycloneDdsParticipant, cyclonedds::CycloneDdsWriter,
-                     cyclonedds::CycloneDdsReader> {
-  template <class T>
-  static std::vector<std::uint8_t> serialize(const T& message) {
-    return cyclonedds::serialize(message);
-  }
-  template <class T>
-  static T deserialize(std::span<const std::uint8_t> payload) {
-    return cyclonedds::deserialize<T>(payload);
-  }
-};
+                     cyclonedds::CycloneDdsReader> {};
 
 template std::shared_ptr<ParticipantPort> make_backend_participant<Vendor::kCycloneDds>(
     const ParticipantOptions&);

@@ -4,24 +4,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
 
 #include "dds/cyclonedds/cyclonedds_domain.hpp"
+#include "dds/cyclonedds/cyclonedds_qos.hpp"
 #include "dds/transport/dds_graph.hpp"
 
 namespace vtt::dds {
 namespace {
 
 constexpr int kMaxSamples = 8192;
-
-Guid to_guid(const dds_guid_t& g) {
-  Guid out{};
-  std::memcpy(out.data(), g.v, out.size());
-  return out;
-}
 
 OptionalDuration duration(dds_duration_t d) {
   if (d == DDS_INFINITY || d < 0) {
@@ -80,14 +74,10 @@ void read_alive(dds_entity_t reader, Each each) {
   std::vector<void*> samples(kMaxSamples, nullptr);  // null: Cyclone lends its own buffers
   std::vector<dds_sample_info_t> infos(kMaxSamples);
   const int32_t n = dds_read(reader, samples.data(), infos.data(), kMaxSamples, kMaxSamples);
-  if (n < 0) {
-    throw std::runtime_error(std::string("cyclonedds: reading the builtin topics failed: ") +
-                             dds_strretcode(n));
-  }
-  for (int32_t i = 0; i < n; ++i) {
-    if (infos[static_cast<std::size_t>(i)].valid_data &&
-        infos[static_cast<std::size_t>(i)].instance_state == DDS_IST_ALIVE) {
-      each(*static_cast<const Sample*>(samples[static_cast<std::size_t>(i)]));
+  cyclonedds::check(n, "reading the builtin topics failed");
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+    if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE) {
+      each(*static_cast<const Sample*>(samples[i]));
     }
   }
   dds_return_loan(reader, samples.data(), n);
@@ -99,11 +89,8 @@ struct DdsGraph::Impl {
   explicit Impl(const ParticipantOptions& options)
       : domain(options.domain_id, cyclone_config(options)) {
     participant = dds_create_participant(domain.id(), nullptr, nullptr);
-    if (participant < 0) {
-      throw std::runtime_error("cyclonedds: cannot create a graph participant on domain " +
-                               std::to_string(options.domain_id) + ": " +
-                               dds_strretcode(participant));
-    }
+    cyclonedds::check(participant, "cannot create a graph participant on domain " +
+                                       std::to_string(options.domain_id));
     participants =
         dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
     publications =
@@ -114,9 +101,7 @@ struct DdsGraph::Impl {
       dds_delete(participant);
       throw std::runtime_error("cyclonedds: cannot read the builtin discovery topics");
     }
-    dds_guid_t own{};
-    dds_get_guid(participant, &own);
-    self = to_guid(own);
+    self = cyclonedds::entity_guid(participant);
     ignored.push_back(self);
   }
   ~Impl() { dds_delete(participant); }
@@ -157,7 +142,7 @@ GraphSnapshot DdsGraph::snapshot() const {
   GraphSnapshot out;
   read_alive<dds_builtintopic_participant_t>(
       impl_->participants, [&](const dds_builtintopic_participant_t& p) {
-        const Guid guid = to_guid(p.key);
+        const Guid guid = cyclonedds::to_guid(p.key);
         if (impl_->is_ignored(guid)) {
           return;
         }
@@ -173,13 +158,14 @@ GraphSnapshot DdsGraph::snapshot() const {
     read_alive<dds_builtintopic_endpoint_t>(
         writers ? impl_->publications : impl_->subscriptions,
         [&](const dds_builtintopic_endpoint_t& e) {
-          const Guid participant = to_guid(e.participant_key);
+          const Guid participant = cyclonedds::to_guid(e.participant_key);
           if (impl_->is_ignored(participant)) {
             return;
           }
-          out.endpoints.push_back(
-              {to_guid(e.key), participant, writers, e.topic_name != nullptr ? e.topic_name : "",
-               e.type_name != nullptr ? e.type_name : "", profile(e.qos), user_data(e.qos)});
+          out.endpoints.push_back({cyclonedds::to_guid(e.key), participant, writers,
+                                   e.topic_name != nullptr ? e.topic_name : "",
+                                   e.type_name != nullptr ? e.type_name : "", profile(e.qos),
+                                   user_data(e.qos)});
         });
   }
   return out;

@@ -44,6 +44,10 @@ QosHandle make_qos(const QosProfile& p) {
 Guid entity_guid(dds_entity_t entity) {
   dds_guid_t guid{};
   check(dds_get_guid(entity, &guid), "dds_get_guid");
+  return to_guid(guid);
+}
+
+Guid to_guid(const dds_guid_t& guid) {
   Guid out{};
   std::copy(std::begin(guid.v), std::end(guid.v), out.begin());
   return out;

@@ -22,6 +22,7 @@ QosHandle make_qos(const QosProfile& profile);
 
 /// The GUID of any Cyclone entity; throws std::runtime_error if Cyclone refuses.
 Guid entity_guid(dds_entity_t entity);
+Guid to_guid(const dds_guid_t& guid);
 
 /// "RELIABILITY", "DEADLINE", ..., also for Cyclone's own ids above the standard range.
 std::string policy_name(dds_qos_policy_id_t id);

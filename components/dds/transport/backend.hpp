@@ -4,10 +4,7 @@
 /// Vendor. Each backend library defines them for its own vendor from backend_definitions.hpp and
 /// instantiates them for every type of message_types.hpp (fastdds/fastdds_endpoints.cpp,
 /// cyclonedds/cyclonedds_endpoints.cpp); any other use fails to link.
-#include <cstdint>
 #include <memory>
-#include <span>
-#include <vector>
 
 #include "dds/transport/participant_options.hpp"
 #include "dds/transport/ports.hpp"
@@ -20,8 +17,7 @@ namespace vtt::dds::detail {
 template <Vendor V>
 std::shared_ptr<ParticipantPort> make_backend_participant(const ParticipantOptions& options);
 
-/// Vendor V's writer and reader of T (`participant` must come from make_backend_participant<V>),
-/// and its CDR encoding of T (dds/transport/cdr.hpp).
+/// Vendor V's writer and reader of T. `participant` must come from make_backend_participant<V>.
 template <Vendor V, class T>
 struct BackendEndpoints {
   static std::unique_ptr<WriterPort<T>> make_writer(
@@ -30,8 +26,6 @@ struct BackendEndpoints {
   static std::unique_ptr<ReaderPort> make_reader(
       const std::shared_ptr<ParticipantPort>& participant, const EndpointSpec& spec,
       SampleCallback<T> on_sample, ReaderEvents events);
-  static std::vector<std::uint8_t> serialize(const T& message);
-  static T deserialize(std::span<const std::uint8_t> payload);
 };
 
 }  // namespace vtt::dds::detail

@@ -12,8 +12,7 @@ namespace vtt::dds::detail {
 /// A backend's implementation types, all of them taking their own backend's participant:
 /// `Participant` (a ParticipantPort, made from ParticipantOptions), `Writer<T>` (a WriterPort<T>,
 /// made from participant, EndpointSpec, WriterEvents) and `Reader<T>` (a ReaderPort, made from
-/// participant, EndpointSpec, SampleCallback<T>, ReaderEvents). The vendor's specialisation of
-/// BackendTypes adds its CDR functions `serialize<T>` and `deserialize<T>`.
+/// participant, EndpointSpec, SampleCallback<T>, ReaderEvents).
 template <class ParticipantImpl, template <class> class WriterImpl,
           template <class> class ReaderImpl>
 struct BackendTypeSet {
@@ -51,16 +50,6 @@ std::unique_ptr<ReaderPort> BackendEndpoints<V, T>::make_reader(
   return std::make_unique<typename Types::template Reader<T>>(
       std::static_pointer_cast<typename Types::Participant>(participant), spec,
       std::move(on_sample), std::move(events));
-}
-
-template <Vendor V, class T>
-std::vector<std::uint8_t> BackendEndpoints<V, T>::serialize(const T& message) {
-  return BackendTypes<V>::serialize(message);
-}
-
-template <Vendor V, class T>
-T BackendEndpoints<V, T>::deserialize(std::span<const std::uint8_t> payload) {
-  return BackendTypes<V>::template deserialize<T>(payload);
 }
 
 }  // namespace vtt::dds::detail

@@ -3,9 +3,7 @@
 /// endian with the 4-byte encapsulation header (00 01 00 00). The vendors' bytes differ only in
 /// Cyclone's tail padding to a multiple of 4 (counted in the header's options), and each decodes
 /// the other's (tests/unit/dds/messages/cross_vendor_cdr_test). Defined for every type of
-/// message_types.hpp, like Writer<T> (any other fails to link).
-///
-/// Example (a bridge carrying bytes):
+/// message_types.hpp, like Writer<T> (any other fails to link). Example (a bridge of bytes):
 ///   const std::vector<std::uint8_t> cdr = vtt::dds::serialize(tube, participant.vendor());
 ///   const auto back = vtt::dds::deserialize<vtt::msg::Tube>(cdr, participant.vendor());
 #include <cstdint>
@@ -16,8 +14,7 @@
 
 namespace vtt::dds {
 
-/// The serialized payload of `message` (encapsulation header included) by `vendor`'s type
-/// support. Throws std::runtime_error if the backend cannot serialize it.
+/// `message` as `vendor`'s writer serializes it. Throws std::runtime_error if that fails.
 template <class T>
 std::vector<std::uint8_t> serialize(const T& message, Vendor vendor);
 

@@ -1,8 +1,7 @@
 #pragma once
-/// The DDS graph as any DDS participant discovers it (the builtin DCPSParticipant,
-/// DCPSPublication and DCPSSubscription topics), read through a Cyclone DDS participant of its
-/// own (implemented in the Cyclone backend, cyclonedds/cyclonedds_graph.cpp). It sees every
-/// vendor's participants on the domain, as ROS 2's rmw layers do.
+/// The DDS graph as any participant discovers it (builtin DCPSParticipant, DCPSPublication and
+/// DCPSSubscription topics), read through a Cyclone participant of its own (cyclonedds_graph.cpp):
+/// it sees every vendor's participants on the domain, as ROS 2's rmw layers do.
 #include <memory>
 #include <string>
 #include <vector>

@@ -1,5 +1,7 @@
 // Dispatches the public templates (endpoints, CDR) to the backend chosen at run time, for every
 // type of message_types.hpp (a type outside that list fails to link, by design).
+#include "dds/cyclonedds/types/cdr.hpp"  // the vendors' CDR headers declare no vendor type
+#include "dds/fastdds/types/cdr.hpp"
 #include "dds/transport/backend.hpp"
 #include "dds/transport/cdr.hpp"
 #include "dds/transport/message_types.hpp"
@@ -35,16 +37,13 @@ namespace vtt::dds {
 
 template <class T>
 std::vector<std::uint8_t> serialize(const T& message, Vendor vendor) {
-  return vendor == Vendor::kFastDds
-             ? detail::BackendEndpoints<Vendor::kFastDds, T>::serialize(message)
-             : detail::BackendEndpoints<Vendor::kCycloneDds, T>::serialize(message);
+  return vendor == Vendor::kFastDds ? fastdds::serialize(message) : cyclonedds::serialize(message);
 }
 
 template <class T>
 T deserialize(std::span<const std::uint8_t> payload, Vendor vendor) {
-  return vendor == Vendor::kFastDds
-             ? detail::BackendEndpoints<Vendor::kFastDds, T>::deserialize(payload)
-             : detail::BackendEndpoints<Vendor::kCycloneDds, T>::deserialize(payload);
+  return vendor == Vendor::kFastDds ? fastdds::deserialize<T>(payload)
+                                    : cyclonedds::deserialize<T>(payload);
 }
 
 // NOLINTBEGIN(bugprone-macro-parentheses): T is a type in template arguments

@@ -10,11 +10,11 @@ namespace vtt::dds {
 
 /// Move-only. Samples arrive through the callback given at creation, after validation
 /// (vtt::msg::validate); invalid ones are counted and reported as `rejected` events instead.
-/// Destroying the Reader waits for a running callback to finish and stops further ones.
-template <class T>
-class Reader {
+/// Destroying the reader waits for a running callback to finish and stops further ones.
+/// AnyReader is a Reader<T> without its type (e.g. to keep readers of several types).
+class AnyReader {
  public:
-  Reader(std::unique_ptr<detail::ReaderPort> port, std::string dds_topic)
+  AnyReader(std::unique_ptr<detail::ReaderPort> port, std::string dds_topic)
       : port_(std::move(port)), dds_topic_(std::move(dds_topic)) {}
 
   /// Remote writers currently matched.
@@ -30,6 +30,12 @@ class Reader {
  private:
   std::unique_ptr<detail::ReaderPort> port_;
   std::string dds_topic_;
+};
+
+template <class T>
+class Reader : public AnyReader {
+ public:
+  using AnyReader::AnyReader;
 };
 
 }  // namespace vtt::dds

@@ -1,6 +1,7 @@
 #include "ros2/bridge/raw_endpoints.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -9,13 +10,6 @@
 #include "dds/transport/message_types.hpp"
 
 namespace vtt::ros2 {
-
-struct RawReader::Port {
-  virtual ~Port() = default;
-  virtual dds::Guid guid() const = 0;
-  virtual std::int32_t matched_count() const = 0;
-  virtual std::uint64_t rejected_count() const = 0;
-};
 
 struct RawWriter::Port {
   virtual ~Port() = default;
@@ -29,22 +23,6 @@ namespace {
 // One encoding whatever the participant's vendor, so a recording does not depend on it: Fast
 // DDS's, without the tail padding Cyclone adds (as rosbag2 records an rmw_fastrtps publisher).
 constexpr dds::Vendor kEncoding = dds::Vendor::kFastDds;
-
-template <class T>
-struct TypedReader final : RawReader::Port {
-  TypedReader(dds::Participant& p, std::string_view topic, const dds::QosProfile& qos,
-              RawSampleCallback on_sample, dds::TopicNaming naming)
-      : reader(p.create_reader<T>(
-            topic, qos,
-            [cb = std::move(on_sample)](const T& sample, const dds::SampleInfo& info) {
-              cb(dds::serialize(sample, kEncoding), info);
-            },
-            {}, naming)) {}
-  dds::Guid guid() const override { return reader.guid(); }
-  std::int32_t matched_count() const override { return reader.matched_count(); }
-  std::uint64_t rejected_count() const override { return reader.rejected_count(); }
-  dds::Reader<T> reader;
-};
 
 template <class T>
 struct TypedWriter final : RawWriter::Port {
@@ -83,6 +61,24 @@ bool visit_type(std::string_view ros_type, Visit visit) {
                               "' is not one vtt carries (known: " + known + ")");
 }
 
+dds::AnyReader make_reader(dds::Participant& participant, std::string_view topic,
+                           std::string_view ros_type, const dds::QosProfile& qos,
+                           RawSampleCallback on_sample, dds::TopicNaming naming) {
+  std::optional<dds::AnyReader> reader;
+  visit_type(ros_type, [&]<class T>(std::type_identity<T>) {
+    reader.emplace(participant.create_reader<T>(
+        topic, qos,
+        [cb = std::move(on_sample)](const T& sample, const dds::SampleInfo& info) {
+          cb(dds::serialize(sample, kEncoding), info);
+        },
+        {}, naming));
+  });
+  if (!reader) {
+    unsupported(ros_type);
+  }
+  return std::move(*reader);
+}
+
 }  // namespace
 
 std::vector<std::string> raw_types() {
@@ -95,27 +91,13 @@ std::vector<std::string> raw_types() {
 }
 
 bool is_raw_type(std::string_view ros_type) {
-  const auto types = raw_types();
-  return std::find(types.begin(), types.end(), ros_type) != types.end();
+  return visit_type(ros_type, [](auto /*type*/) {});
 }
 
 RawReader::RawReader(dds::Participant& participant, std::string_view topic,
                      std::string_view ros_type, const dds::QosProfile& qos,
-                     RawSampleCallback on_sample, dds::TopicNaming naming) {
-  const bool known = visit_type(ros_type, [&]<class T>(std::type_identity<T>) {
-    port_ = std::make_unique<TypedReader<T>>(participant, topic, qos, std::move(on_sample), naming);
-  });
-  if (!known) {
-    unsupported(ros_type);
-  }
-}
-
-RawReader::~RawReader() = default;
-RawReader::RawReader(RawReader&&) noexcept = default;
-RawReader& RawReader::operator=(RawReader&&) noexcept = default;
-dds::Guid RawReader::guid() const { return port_->guid(); }
-std::int32_t RawReader::matched_count() const { return port_->matched_count(); }
-std::uint64_t RawReader::rejected_count() const { return port_->rejected_count(); }
+                     RawSampleCallback on_sample, dds::TopicNaming naming)
+    : reader_(make_reader(participant, topic, ros_type, qos, std::move(on_sample), naming)) {}
 
 RawWriter::RawWriter(dds::Participant& participant, std::string_view topic,
                      std::string_view ros_type, const dds::QosProfile& qos,

@@ -31,18 +31,13 @@ class RawReader {
   RawReader(dds::Participant& participant, std::string_view topic, std::string_view ros_type,
             const dds::QosProfile& qos, RawSampleCallback on_sample,
             dds::TopicNaming naming = dds::TopicNaming::kRos);
-  ~RawReader();
-  RawReader(RawReader&&) noexcept;
-  RawReader& operator=(RawReader&&) noexcept;
 
-  dds::Guid guid() const;
-  std::int32_t matched_count() const;
-  std::uint64_t rejected_count() const;
-
-  struct Port;
+  dds::Guid guid() const { return reader_.guid(); }
+  std::int32_t matched_count() const { return reader_.matched_count(); }
+  std::uint64_t rejected_count() const { return reader_.rejected_count(); }
 
  private:
-  std::unique_ptr<Port> port_;
+  dds::AnyReader reader_;
 };
 
 class RawWriter {

@@ -1,8 +1,6 @@
 #include "ros2/graph/ros_graph.hpp"
 
 #include <algorithm>
-#include <optional>
-#include <string>
 
 namespace vtt::ros2 {
 namespace {
@@ -20,20 +18,13 @@ bool contains(const std::vector<msg::Gid>& list, const dds::Guid& guid) {
 
 // The value of `key` in ROS 2's "k1=v1;k2=v2;" USER_DATA, if present.
 std::optional<std::string> user_data_value(const std::string& user_data, const std::string& key) {
-  std::size_t at = 0;
-  while (at < user_data.size()) {
-    const auto end = user_data.find(';', at);
-    const std::string item = user_data.substr(at, end == std::string::npos ? end : end - at);
-    const auto eq = item.find('=');
-    if (eq != std::string::npos && item.substr(0, eq) == key) {
-      return item.substr(eq + 1);
-    }
-    if (end == std::string::npos) {
-      break;
-    }
-    at = end + 1;
+  const std::string items = ";" + user_data;
+  const auto at = items.find(";" + key + "=");
+  if (at == std::string::npos) {
+    return std::nullopt;
   }
-  return std::nullopt;
+  const auto begin = at + key.size() + 2;
+  return items.substr(begin, items.find(';', begin) - begin);
 }
 
 }  // namespace
