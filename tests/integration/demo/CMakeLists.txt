@@ -12,7 +12,7 @@ target_compile_definitions(vtt_demo_run_test PRIVATE
   VTT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   VTT_DEMO_EXE="$<TARGET_FILE:vtt_demo>")
 add_dependencies(vtt_demo_run_test vtt_demo)  # which depends on every node
-foreach(mix cyclonedds fastdds mixed)
+foreach(mix cyclonedds fastdds mixed depot)  # depot: about 65 s
   add_test(NAME vtt_demo_${mix}
     COMMAND vtt_demo_run_test --gtest_filter=Vendors/DemoRun.*/${mix})
   set_tests_properties(vtt_demo_${mix} PROPERTIES LABELS "integration;dds;slow;timing"

@@ -117,7 +117,9 @@ TEST_P(DemoRun, ReachesTheGoalInsideTheTubeWithoutDeadlineMisses) {
 INSTANTIATE_TEST_SUITE_P(Vendors, DemoRun,
                          ::testing::Values(Mix{"cyclonedds", "demo_cyclonedds.launch.yaml"},
                                            Mix{"fastdds", "demo_fastdds.launch.yaml"},
-                                           Mix{"mixed", "demo_mixed.launch.yaml"}),
+                                           Mix{"mixed", "demo_mixed.launch.yaml"},
+                                           // Nav2's depot map served on /map (issue 16).
+                                           Mix{"depot", "depot.launch.yaml"}),
                          [](const auto& p) { return std::string(p.param.name); });
 
 TEST(DemoProgram, RunsTheDefaultDemoAndWritesSummaryAndFigure) {
