@@ -37,7 +37,8 @@ class ObstacleIndex {
   };
 
   /// cells_x, cells_y: grid cells per axis (>= 1), 0 for a default of about two cells per
-  /// obstacle over the hull of the obstacles' finite bounds, at most 512 per axis.
+  /// obstacle over the hull of the obstacles' finite bounds, at most 512 per axis (and no grid,
+  /// a scan, for 16 obstacles or fewer).
   explicit ObstacleIndex(const std::vector<PlanarBox>& obstacles,
                          ObstacleSearch search = ObstacleSearch::kGrid, std::size_t cells_x = 0,
                          std::size_t cells_y = 0);
@@ -49,12 +50,12 @@ class ObstacleIndex {
   /// Calls visit(entry) for candidates until it returns true (then returns true). Every
   /// obstacle that meets [x] x [y] is among the candidates; others may be too, and an obstacle
   /// may be visited more than once (filed in several cells). Nothing is visited for an empty x
-  /// or y. kLinear: every non-empty obstacle once, in the constructor's order.
+  /// or y. kLinear (or no grid): every non-empty obstacle once, in the constructor's order.
   template <typename Visit>
   bool for_each_candidate(const Interval& x, const Interval& y, Visit visit) const {
     if (x.is_empty() || y.is_empty()) return false;
-    const CellRange r = cells_of(x, y);
-    if (search_ == ObstacleSearch::kLinear || r.count() >= entries_.size()) {
+    const CellRange r = grid_ ? cells_of(x, y) : CellRange{};
+    if (!grid_ || r.count() >= entries_.size()) {
       for (const Entry& e : entries_) {
         if (visit(e)) return true;
       }
@@ -84,6 +85,7 @@ class ObstacleIndex {
   CellRange cells_of(const Interval& x, const Interval& y) const;
 
   ObstacleSearch search_;
+  bool grid_ = false;                   // false: every query scans entries_
   std::vector<Entry> entries_;          // the non-empty obstacles, in order
   std::vector<double> bx_, by_;         // interior boundaries b_1..b_{n-1}, nondecreasing
   std::size_t nx_ = 1, ny_ = 1;         // cells per axis: bx_.size() + 1, by_.size() + 1

@@ -153,14 +153,17 @@ TEST(ObstacleIndex, EmptyAndUnboundedCases) {
   EXPECT_FALSE(ObstacleIndex(none).meets_any(Interval::entire(), Interval::entire()));
   const std::vector<PlanarBox> some = {box(Interval::empty(), {0, 1}), box({0, 1}, {0, 1}),
                                        box({-kInf, -5}, {2, 2}), box({7, 7}, {-kInf, kInf})};
-  const ObstacleIndex index(some);
-  EXPECT_FALSE(index.meets_any(Interval::empty(), Interval::entire()));
-  EXPECT_TRUE(index.meets_any({1, 2}, {1, 2}));  // corner (1, 1) shared
-  EXPECT_FALSE(index.meets_any({std::nextafter(1.0, 2.0), 2}, {1, 2}));
-  EXPECT_TRUE(index.meets_any({-1e300, -1e300}, {2, 3}));  // far along the unbounded one
-  EXPECT_FALSE(index.meets_any({-1e300, -1e300}, {std::nextafter(2.0, 3.0), 3}));
-  EXPECT_TRUE(index.meets_any({6, 7}, {1e300, kInf}));  // the vertical line x = 7
-  EXPECT_TRUE(index.meets_any(Interval::entire(), Interval::entire()));
+  // The default (a scan for so few obstacles) and a grid.
+  for (const ObstacleIndex& index :
+       {ObstacleIndex(some), ObstacleIndex(some, ObstacleSearch::kGrid, 4, 4)}) {
+    EXPECT_FALSE(index.meets_any(Interval::empty(), Interval::entire()));
+    EXPECT_TRUE(index.meets_any({1, 2}, {1, 2}));  // corner (1, 1) shared
+    EXPECT_FALSE(index.meets_any({std::nextafter(1.0, 2.0), 2}, {1, 2}));
+    EXPECT_TRUE(index.meets_any({-1e300, -1e300}, {2, 3}));  // far along the unbounded one
+    EXPECT_FALSE(index.meets_any({-1e300, -1e300}, {std::nextafter(2.0, 3.0), 3}));
+    EXPECT_TRUE(index.meets_any({6, 7}, {1e300, kInf}));  // the vertical line x = 7
+    EXPECT_TRUE(index.meets_any(Interval::entire(), Interval::entire()));
+  }
 }
 
 std::vector<PlanarBox> map_obstacles(const std::string& name, PlanarBox& workspace) {
@@ -176,6 +179,7 @@ TEST(ObstacleIndex, AgreesWithTheLinearScanOnBothMaps) {
     const std::vector<PlanarBox> obstacles = map_obstacles(name, ws);
     ASSERT_GT(obstacles.size(), 100u) << name;
     const ObstacleIndex index(obstacles);
+    EXPECT_GT(index.cells_x() * index.cells_y(), obstacles.size()) << name;  // a grid, not a scan
     Counts c;
     touching_queries(obstacles, index, c);
     std::mt19937 rng(16);
@@ -230,14 +234,21 @@ bool same_tube(const Tube& a, const Tube& b) {
   return true;
 }
 
+// On the depot map (1200 boxes: the grid is used), start and goal of config/scenarios/depot.yaml.
 TEST(ObstacleIndex, PlannerGivesTheSamePlanWithAndWithoutIt) {
   Scenario s = test::reference_scenario();
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  s.obstacles = map_obstacles("depot", s.workspace);
+  s.initial = test::state({1.9, 2.1}, {1.9, 2.1}, {-0.05, 0.05});
+  s.goal = test::state({27, 28.5}, {13.3, 14.5}, Interval::entire());
+  s.planner.max_iterations = 100000;
+  ASSERT_GT(ObstacleIndex(s.obstacles).cells_x(), 1u);
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     s.planner.seed = seed;
     BoxRrt grid = make_box_rrt(s, ObstacleSearch::kGrid);
     BoxRrt linear = make_box_rrt(s, ObstacleSearch::kLinear);
     const PlanResult a = grid.solve(make_termination(s.planner));
     const PlanResult b = linear.solve(make_termination(s.planner));
+    EXPECT_EQ(a.status, PlannerStatus::kSolved) << seed;
     EXPECT_EQ(a.status, b.status) << seed;
     EXPECT_EQ(a.progress.iterations, b.progress.iterations) << seed;
     EXPECT_EQ(a.edges_integrated, b.edges_integrated) << seed;
