@@ -18,6 +18,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/planning/obstacle_index.hpp"
+
 namespace vtt::bench {
 
 namespace {
@@ -53,20 +55,29 @@ struct ChildReport {
   double check_m = 0;
 };
 
-// A point (x, y) at least `margin` inside the workspace and outside every grown obstacle.
-ob::StateValidityCheckerFn point_checker(const Scenario& s, double margin) {
-  return [obstacles = s.obstacles, ws = s.workspace, margin](const ob::State* st) {
+// A point (x, y) at least `margin` inside the workspace and outside every grown obstacle (open
+// boxes: the strict test below). search = kGrid: the candidates come from the planner's
+// ObstacleIndex over the grown boxes (closed, so every obstacle the strict test can reject is
+// among them): the same answers, fewer tests.
+ob::StateValidityCheckerFn point_checker(const Scenario& s, double margin,
+                                         planning::ObstacleSearch search) {
+  std::vector<PlanarBox> grown;
+  for (const PlanarBox& o : s.obstacles) {
+    PlanarBox g;
+    g << Interval(o(0).lower() - margin, o(0).upper() + margin),
+        Interval(o(1).lower() - margin, o(1).upper() + margin);
+    grown.push_back(g);
+  }
+  auto index = std::make_shared<const planning::ObstacleIndex>(grown, search);
+  return [index, ws = s.workspace, margin](const ob::State* st) {
     const auto* p = st->as<ob::SE2StateSpace::StateType>();
     const double x = p->getX(), y = p->getY();
     if (x < ws(0).lower() + margin || x > ws(0).upper() - margin) return false;
     if (y < ws(1).lower() + margin || y > ws(1).upper() - margin) return false;
-    for (const PlanarBox& o : obstacles) {
-      if (x > o(0).lower() - margin && x < o(0).upper() + margin && y > o(1).lower() - margin &&
-          y < o(1).upper() + margin) {
-        return false;
-      }
-    }
-    return true;
+    return !index->for_each_candidate(
+        Interval(x), Interval(y), [&](const planning::ObstacleIndex::Entry& g) {
+          return x > g.x.lower() && x < g.x.upper() && y > g.y.lower() && y < g.y.upper();
+        });
   };
 }
 
@@ -80,8 +91,9 @@ void set_workspace_bounds(ob::SE2StateSpace& space, const Scenario& s) {
 }
 
 template <class Setup>
-void set_query(Setup& ss, const ob::StateSpacePtr& space, const Scenario& s, double margin) {
-  ss.setStateValidityChecker(point_checker(s, margin));
+void set_query(Setup& ss, const ob::StateSpacePtr& space, const Scenario& s, double margin,
+               planning::ObstacleSearch search) {
+  ss.setStateValidityChecker(point_checker(s, margin, search));
   ob::ScopedState<ob::SE2StateSpace> start(space);
   start->setXY(s.initial(0).mid(), s.initial(1).mid());
   start->setYaw(s.initial(2).mid());
@@ -106,7 +118,7 @@ ChildReport plan_geometric(const Scenario& s, const OmplQuery& q) {
   auto space = std::make_shared<ob::DubinsStateSpace>(s.controls.v_max / s.controls.u_max);
   set_workspace_bounds(*space, s);
   og::SimpleSetup ss(space);
-  set_query(ss, space, s, q.obstacle_margin_m);
+  set_query(ss, space, s, q.obstacle_margin_m, q.search);
   const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
   if (!std::isnan(q.resolution_m)) {
     si->setStateValidityCheckingResolution(q.resolution_m / space->getMaximumExtent());
@@ -138,7 +150,7 @@ ChildReport plan_control(const Scenario& s, const OmplQuery& q) {
   cb.setHigh(1, s.controls.u_max);
   controls->setBounds(cb);
   oc::SimpleSetup ss(controls);
-  set_query(ss, space, s, q.obstacle_margin_m);
+  set_query(ss, space, s, q.obstacle_margin_m, q.search);
   const oc::SpaceInformationPtr& si = ss.getSpaceInformation();
   auto solver = std::make_shared<oc::ODEBasicSolver<>>(si, &dubins_ode);
   // The yaw must stay normalised, or SO2StateSpace::distance asserts (ompl-facts).

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "core/planning/obstacle_index.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace vtt::bench {
@@ -32,6 +33,9 @@ struct OmplQuery {
   unsigned min_control_steps = 1, max_control_steps = 20;
   /// Solve the query once untimed in the child before the timed solve (page faults, caches).
   bool warm_up = true;
+  /// How the state checker finds the grown obstacles: kLinear (every one, as before issue 16)
+  /// or kGrid (the planner's ObstacleIndex; same answers).
+  planning::ObstacleSearch search = planning::ObstacleSearch::kLinear;
 };
 
 struct OmplRun {
