@@ -7,7 +7,7 @@ find_program(VTT_NPM npm)
 
 vtt_add_executable(vtt_interop_write_samples
   SOURCES write_samples.cpp
-  LIBS vtt::ros2_bag vtt::dds_fastdds_types)
+  LIBS vtt::ros2_bag vtt::dds)
 
 if(VTT_NODE AND VTT_NPM)
   set(_vtt_oracle_dir "${CMAKE_CURRENT_BINARY_DIR}/oracle")

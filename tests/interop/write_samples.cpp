@@ -7,8 +7,8 @@
 #include <iostream>
 #include <string>
 
-#include "dds/fastdds/types/cdr.hpp"
 #include "dds/messages/traits.hpp"
+#include "dds/transport/cdr.hpp"
 #include "expected_json.hpp"
 #include "ros2/bag/rosbag2_writer.hpp"
 #include "sample_values.hpp"
@@ -30,7 +30,7 @@ class SampleBag {
     first_ = false;
     for (int k = 0; k < samples_; ++k) {
       const T message = make(k);
-      const auto cdr = vtt::dds::fastdds::serialize(message);
+      const auto cdr = vtt::dds::serialize(message, vtt::dds::Vendor::kFastDds);
       const std::int64_t t = 1'700'000'000'000'000'000LL + 1'000'000LL * count_++;
       bag_.write(name, cdr, t, t - 1000);
       json_ += (k == 0 ? "" : ",") + vtt::test::expected_json(message);

@@ -4,12 +4,12 @@ find_program(VTT_NODE node)
 if(TARGET vtt_ros AND TARGET vtt_bag AND TARGET vtt_dds_probe_test_support)
   vtt_add_executable(vtt_ros2_probe
     SOURCES ros2_probe.cpp
-    LIBS vtt::ros2_bridge vtt::ros2_graph vtt::dds_fastdds_types)
+    LIBS vtt::ros2_bridge vtt::ros2_graph)
   target_include_directories(vtt_ros2_probe PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
 
   vtt_add_test(ros2_graph_test
     SOURCES ros2_graph_test.cpp ros2_test_support.cpp
-    LIBS vtt_dds_probe_test_support vtt::ros2 vtt::dds_fastdds_types yaml-cpp
+    LIBS vtt_dds_probe_test_support vtt::ros2 vtt::messages yaml-cpp
     LABELS integration dds slow
     TIMEOUT 600)
   target_include_directories(ros2_graph_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
@@ -20,7 +20,7 @@ if(TARGET vtt_ros AND TARGET vtt_bag AND TARGET vtt_dds_probe_test_support)
 
   vtt_add_test(ros2_bag_test
     SOURCES ros2_bag_test.cpp ros2_test_support.cpp
-    LIBS vtt_dds_probe_test_support vtt::ros2 vtt::ros2_bag vtt::dds_fastdds_types yaml-cpp
+    LIBS vtt_dds_probe_test_support vtt::ros2 vtt::ros2_bag vtt::dds yaml-cpp
     LABELS integration dds slow
     TIMEOUT 600)
   target_include_directories(ros2_bag_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "dds/fastdds/types/cdr.hpp"
 #include "dds/messages/traits.hpp"
+#include "dds/transport/cdr.hpp"
 #include "expected_json.hpp"
 #include "ros2/bag/qos_yaml.hpp"
 #include "ros2/bag/rosbag2_writer.hpp"
@@ -39,7 +39,7 @@ template <class T, class Make>
 Samples samples(Make make) {
   Samples s{std::string(msg::MessageTraits<T>::kRosName), {}, {}};
   for (int k = 0; k < 4; ++k) {
-    s.cdr.push_back(dds::fastdds::serialize(make(k)));
+    s.cdr.push_back(dds::serialize(make(k), dds::Vendor::kFastDds));
     s.json.push_back(expected_json(make(k)));
   }
   return s;
@@ -214,8 +214,8 @@ TEST_F(Ros2BagTest, RecordCheckOracleAndPlay) {
   for (const auto& [topic, messages] : by_topic) {
     const std::string count = " | Count: " + std::to_string(messages.size()) + " | ";
     EXPECT_EQ(std::count_if(info.begin(), info.end(),
-                            [&](const std::string& l) {
-                              return l.find("Topic: " + topic + " | ") != std::string::npos &&
+                            [&, &name = topic](const std::string& l) {
+                              return l.find("Topic: " + name + " | ") != std::string::npos &&
                                      l.find(count) != std::string::npos;
                             }),
               1)

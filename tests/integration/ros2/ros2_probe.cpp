@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "dds/fastdds/types/cdr.hpp"
 #include "dds/messages/traits.hpp"
+#include "dds/transport/cdr.hpp"
 #include "dds/transport/command_line.hpp"
 #include "ros2/bridge/raw_endpoints.hpp"
 #include "ros2/graph/node_graph.hpp"
@@ -33,7 +33,7 @@ using SampleMaker = std::function<std::vector<std::uint8_t>(int)>;
 template <class T, class Make>
 std::pair<std::string, SampleMaker> maker(Make make) {
   return {std::string(vtt::msg::MessageTraits<T>::kRosName),
-          [make](int k) { return vtt::dds::fastdds::serialize(make(k)); }};
+          [make](int k) { return vtt::dds::serialize(make(k), vtt::dds::Vendor::kFastDds); }};
 }
 
 const std::map<std::string, SampleMaker>& makers() {

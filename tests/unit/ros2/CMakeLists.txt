@@ -16,11 +16,11 @@ vtt_add_test(ros2_mcap_test
   LIBS vtt::ros2_mcap
   LABELS unit)
 
-# Decodes payloads serialized by the Fast DDS type support (the wire bytes; both vendors are
-# byte-identical, see tests/unit/dds/messages/cross_vendor_cdr_test).
+# Decodes payloads in Fast DDS's encoding (dds::serialize; Cyclone's bytes differ only in tail
+# padding, see tests/unit/dds/messages/cross_vendor_cdr_test).
 vtt_add_test(ros2_dynamic_message_test
   SOURCES dynamic_message_test.cpp
-  LIBS vtt::ros2 vtt::dds_fastdds_types
+  LIBS vtt::ros2 vtt::dds
   LABELS unit)
 target_include_directories(ros2_dynamic_message_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/interop)
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dds/fastdds/types/cdr.hpp"
 #include "dds/messages/traits.hpp"
+#include "dds/transport/cdr.hpp"
 #include "expected_json.hpp"
 #include "ros2/interfaces/message_format.hpp"
 #include "sample_values.hpp"
@@ -23,7 +23,7 @@ void expect_all_decode(Make make) {
   const std::string type(msg::MessageTraits<T>::kRosName);
   for (int k = 0; k < 4; ++k) {
     const T m = make(k);
-    const auto cdr = dds::fastdds::serialize(m);
+    const auto cdr = dds::serialize(m, dds::Vendor::kFastDds);
     EXPECT_EQ(to_json(decode_cdr(type, cdr)), test::expected_json(m)) << type << " #" << k;
   }
 }
@@ -45,7 +45,7 @@ TEST(DynamicMessage, EveryTypeDecodesToTheValuesSent) {
 }
 
 TEST(DynamicMessage, MalformedPayloadsAreRejected) {
-  const auto good = dds::fastdds::serialize(test::tube(2));
+  const auto good = dds::serialize(test::tube(2), dds::Vendor::kFastDds);
   const std::string type = "vtt_msgs/msg/Tube";
   // Every truncation is an error naming a field, never a crash or a silent short message.
   for (std::size_t n = 0; n < good.size(); n += 13) {
@@ -56,7 +56,7 @@ TEST(DynamicMessage, MalformedPayloadsAreRejected) {
   big_endian[1] = 0x00;
   EXPECT_THROW(decode_cdr(type, big_endian), std::runtime_error);
   // A sequence count far beyond the payload: refused before allocating.
-  auto huge = dds::fastdds::serialize(msg::Path{});  // ends with the poses count (0)
+  auto huge = dds::serialize(msg::Path{}, dds::Vendor::kFastDds);  // ends with the poses count (0)
   std::fill(huge.end() - 4, huge.end(), 0xff);
   EXPECT_THROW(decode_cdr("nav_msgs/msg/Path", huge), std::runtime_error);
   EXPECT_THROW(decode_cdr("nope_msgs/msg/X", good), std::out_of_range);
@@ -82,7 +82,8 @@ TEST(MessageFormat, YamlLooksLikeRos2TopicEcho) {
   p.header = {{1, 2}, "map"};
   p.poses.resize(1);
   p.poses[0].header.frame_id = "";
-  const auto yaml = to_yaml(decode_cdr("nav_msgs/msg/Path", dds::fastdds::serialize(p)));
+  const auto yaml =
+      to_yaml(decode_cdr("nav_msgs/msg/Path", dds::serialize(p, dds::Vendor::kFastDds)));
   EXPECT_EQ(yaml,
             "header:\n"
             "  stamp:\n"
@@ -107,7 +108,7 @@ TEST(MessageFormat, YamlLooksLikeRos2TopicEcho) {
             "      w: 1.0\n");
   msg::Path empty;
   empty.header.frame_id = "true";
-  EXPECT_EQ(to_yaml(decode_cdr("nav_msgs/msg/Path", dds::fastdds::serialize(empty))),
+  EXPECT_EQ(to_yaml(decode_cdr("nav_msgs/msg/Path", dds::serialize(empty, dds::Vendor::kFastDds))),
             "header:\n  stamp:\n    sec: 0\n    nanosec: 0\n  frame_id: 'true'\nposes: []\n");
 }
 
@@ -117,8 +118,8 @@ TEST(MessageFormat, YamlQuotesWhatYamlWouldMisread) {
   d.status[0].name = "a: b";
   d.status[0].message = "12.5";
   d.status[0].hardware_id = "'quoted' it's";
-  const auto yaml =
-      to_yaml(decode_cdr("diagnostic_msgs/msg/DiagnosticArray", dds::fastdds::serialize(d)));
+  const auto yaml = to_yaml(
+      decode_cdr("diagnostic_msgs/msg/DiagnosticArray", dds::serialize(d, dds::Vendor::kFastDds)));
   EXPECT_NE(yaml.find("  name: 'a: b'\n"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("  message: '12.5'\n"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("  hardware_id: '''quoted'' it''s'\n"), std::string::npos) << yaml;
@@ -130,8 +131,8 @@ TEST(MessageFormat, Utf8PassesThroughInvalidBytesAreEscaped) {
   d.status.resize(1);
   d.status[0].name = "box \u00b5 \u2713";
   d.status[0].message = std::string("bad \xff byte");
-  const auto yaml =
-      to_yaml(decode_cdr("diagnostic_msgs/msg/DiagnosticArray", dds::fastdds::serialize(d)));
+  const auto yaml = to_yaml(
+      decode_cdr("diagnostic_msgs/msg/DiagnosticArray", dds::serialize(d, dds::Vendor::kFastDds)));
   EXPECT_NE(yaml.find("  name: box \u00b5 \u2713\n"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("  message: \"bad \\xFF byte\"\n"), std::string::npos) << yaml;
 }
