@@ -28,7 +28,8 @@ std::string planar(const Interval& x, const Interval& y) {
 TubeIntake::TubeIntake(std::string frame_id, const Scenario& scenario)
     : frame_id_(std::move(frame_id)),
       workspace_(scenario.workspace),
-      obstacles_(scenario.obstacles) {
+      obstacles_(scenario.obstacles),
+      index_(obstacles_) {
   if (frame_id_.empty()) throw std::invalid_argument("TubeIntake: empty frame_id");
 }
 
@@ -70,12 +71,12 @@ std::optional<std::string> TubeIntake::check_box(std::size_t k, const msg::TubeB
     return where + planar(x, y) + " is not inside the workspace " +
            planar(workspace_(0), workspace_(1));
   }
-  for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-    // Closed boxes: disjoint only if strictly separated along x or y (touching collides).
-    if (x.intersects(obstacles_[o](0)) && y.intersects(obstacles_[o](1))) {
-      return where + planar(x, y) + " intersects obstacle " + std::to_string(o) + " " +
-             planar(obstacles_[o](0), obstacles_[o](1));
-    }
+  // Closed boxes: disjoint only if strictly separated along x or y (touching collides). The
+  // index names the obstacle a scan in order would find first (a map has ~1000 boxes, a tube up
+  // to kMaxTubeBoxes).
+  if (const std::optional<std::size_t> o = index_.first_met(x, y)) {
+    return where + planar(x, y) + " intersects obstacle " + std::to_string(*o) + " " +
+           planar(obstacles_[*o](0), obstacles_[*o](1));
   }
   return std::nullopt;
 }

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/planning/obstacle_index.hpp"
 #include "core/scenario/scenario.hpp"
 #include "dds/messages/standard.hpp"
 #include "dds/messages/vtt_msgs.hpp"
@@ -60,6 +61,7 @@ class TubeIntake {
   std::string frame_id_;
   PlanarBox workspace_;
   std::vector<PlanarBox> obstacles_;
+  planning::ObstacleIndex index_;  // over obstacles_
   std::uint64_t refused_ = 0;
   std::string last_refusal_;
 };

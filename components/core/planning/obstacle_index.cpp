@@ -114,4 +114,13 @@ bool ObstacleIndex::meets_any(const Interval& x, const Interval& y) const {
                             [&](const Entry& e) { return x.intersects(e.x) && y.intersects(e.y); });
 }
 
+std::optional<std::size_t> ObstacleIndex::first_met(const Interval& x, const Interval& y) const {
+  std::optional<std::size_t> first;
+  for_each_candidate(x, y, [&](const Entry& e) {
+    if (x.intersects(e.x) && y.intersects(e.y) && (!first || e.id < *first)) first = e.id;
+    return false;  // every candidate: the lowest id wins
+  });
+  return first;
+}
+
 }  // namespace vtt::planning

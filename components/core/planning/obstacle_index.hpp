@@ -18,6 +18,7 @@
 ///   if (index.meets_any(x, y)) { /* some obstacle o: x.intersects(o(0)) && y.intersects(o(1)) */ }
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/tube/tube.hpp"
@@ -46,6 +47,10 @@ class ObstacleIndex {
   /// True iff some obstacle o has x.intersects(o(0)) && y.intersects(o(1)) (false when x or y
   /// is empty), exactly as a scan over all obstacles decides it.
   bool meets_any(const Interval& x, const Interval& y) const;
+
+  /// The lowest position (in the constructor's vector) of an obstacle that meets [x] x [y], as
+  /// the scan in order finds first; nullopt if none does (the same test as meets_any).
+  std::optional<std::size_t> first_met(const Interval& x, const Interval& y) const;
 
   /// Calls visit(entry) for candidates until it returns true (then returns true). Every
   /// obstacle that meets [x] x [y] is among the candidates; others may be too, and an obstacle

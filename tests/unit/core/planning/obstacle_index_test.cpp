@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -84,12 +85,21 @@ struct Counts {
   std::size_t queries = 0, hits = 0, disagreements = 0;
 };
 
+// The first obstacle (in order) the scan finds meeting the box.
+std::optional<std::size_t> linear_first(const std::vector<PlanarBox>& obstacles, const Interval& x,
+                                        const Interval& y) {
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    if (x.intersects(obstacles[k](0)) && y.intersects(obstacles[k](1))) return k;
+  }
+  return std::nullopt;
+}
+
 void compare(const std::vector<PlanarBox>& obstacles, const ObstacleIndex& index, const Interval& x,
              const Interval& y, Counts& c) {
   const bool expected = linear_meets(obstacles, x, y);
   ++c.queries;
   c.hits += expected;
-  if (index.meets_any(x, y) != expected) {
+  if (index.meets_any(x, y) != expected || index.first_met(x, y) != linear_first(obstacles, x, y)) {
     ++c.disagreements;
     ADD_FAILURE() << "query x " << x.lower() << " " << x.upper() << " y " << y.lower() << " "
                   << y.upper() << ": linear " << expected;
