@@ -263,6 +263,12 @@ TEST(ObstacleIndex, PlannerGivesTheSamePlanWithAndWithoutIt) {
     EXPECT_EQ(a.progress.iterations, b.progress.iterations) << seed;
     EXPECT_EQ(a.edges_integrated, b.edges_integrated) << seed;
     EXPECT_TRUE(same_tube(a.tube, b.tube)) << seed;
+    // The paving before the search, on the map's 1200 boxes grown by the margin.
+    ASSERT_TRUE(a.connectivity && b.connectivity) << seed;
+    EXPECT_EQ(a.connectivity->verdict, Connectivity::kJoined) << seed;
+    EXPECT_EQ(a.connectivity->verdict, b.connectivity->verdict) << seed;
+    EXPECT_EQ(a.connectivity->boxes, b.connectivity->boxes) << seed;
+    EXPECT_EQ(a.connectivity->cells, b.connectivity->cells) << seed;
   }
 }
 
