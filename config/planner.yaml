@@ -15,5 +15,5 @@
     # /goal_pose (rviz's 2D Goal Pose) and plans each one from the robot's latest enclosure on
     # /vtt/pose; a goal outside the workspace or in an obstacle is refused (log, /diagnostics).
     goal_source: scenario            # scenario | topic
-    goal_tolerance_m: 0.3            # goal box = position +- this in x and y
+    goal_tolerance_m: 0.5            # goal box = position +- this in x and y (> the tracking margin)
     # goal_heading_tolerance_rad: 0.2  # heading = the goal's yaw +- this; unset: any heading

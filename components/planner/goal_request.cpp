@@ -1,5 +1,6 @@
 #include "planner/goal_request.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -59,6 +60,14 @@ GoalDecision goal_from_pose(const msg::PoseStamped& pose, const Scenario& scenar
     }
   }
   const double tol = settings.tolerance_m;
+  // The tube's last box holds the nominal end +- the tracking margin: a goal box narrower than
+  // that can never be reached, and the planner would only spend its budget finding out.
+  const PoseHalfWidths& margin = scenario.tracking_margin;
+  if (!(tol > std::max(margin.x, margin.y))) {
+    return refuse("goal tolerance " + text(tol) +
+                  " m is not above the scenario's tracking margin (" + text(margin.x) + " m, " +
+                  text(margin.y) + " m): no tube box fits in the goal box; raise goal_tolerance_m");
+  }
   StateBox goal;
   goal(0) = intersect(inward(p.x - tol, p.x + tol), scenario.workspace(0));
   goal(1) = intersect(inward(p.y - tol, p.y + tol), scenario.workspace(1));

@@ -14,7 +14,7 @@ namespace vtt::planner_node {
 
 struct GoalSettings {
   std::string frame_id = "map";  ///< the planner's frame: a goal in another one is refused
-  double tolerance_m = 0.3;      ///< half-width of the goal box in x and y (> 0)
+  double tolerance_m = 0.5;      ///< half-width of the goal box in x and y (> 0)
   /// Half-width of the goal heading interval around the pose's yaw; infinite: any heading.
   /// Headings are compared without wrap-around (the tube's theta is continuous).
   double heading_tolerance_rad = std::numeric_limits<double>::infinity();

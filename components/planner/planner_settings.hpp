@@ -33,7 +33,7 @@ struct PlannerSettings {
   /// the map's extent the workspace; each new map replaces them). With topic nothing is planned
   /// before the first map.
   enum class MapSource { kScenario, kTopic } map_source = MapSource::kScenario;
-  double goal_tolerance_m = 0.3;  ///< /goal_pose: half-width of the goal box in x and y
+  double goal_tolerance_m = 0.5;  ///< /goal_pose: half-width of the goal box in x and y
   /// /goal_pose: half-width of the heading interval; infinite (the default): any heading.
   double goal_heading_tolerance_rad = std::numeric_limits<double>::infinity();
 };

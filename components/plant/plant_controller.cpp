@@ -225,8 +225,21 @@ void PlantController::on_tube(PreparedTube tube, std::int64_t now_ns) {
     const bool pose = settings_.gate.tube.validator.cover.dims == tracking::CoverDims::kPose;
     adversary = plant::away_from_tube_centre(std::move(boxes), pose ? 3 : 2);
   }
+  const bool had_plan = gate_.tube().has_tube();
+  const std::uint64_t previous_plan = had_plan ? gate_.tube().plan_id() : 0;
+  const StateBox goal = tube.goal;
   const std::string line = gate_.install_tube(std::move(tube), pose_);
   event(gate_.tube().tubes_refused() > refused, line);
+  const bool adopted = gate_.tube().has_tube() && gate_.tube().plan_id() == plan &&
+                       (!had_plan || previous_plan != plan);
+  if (adopted && settings_.goal_from_tube && !is_empty(goal)) {
+    settings_.goal = goal;
+    if (goal_reached_) {
+      goal_reached_ = false;
+      state_text_ = "waiting for commands";
+      event(false, "new goal " + box_text(goal) + " from tube " + std::to_string(plan));
+    }
+  }
   if (adversary && gate_.tube().has_tube() && gate_.tube().plan_id() == plan) {
     plant_.disturbance().set_adversary(std::move(adversary));
   }

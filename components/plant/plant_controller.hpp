@@ -44,6 +44,9 @@ struct ControllerSettings {
   plant::SensorBounds sensor;      ///< half-widths of the pose enclosure
   plant::SensorMode sensor_mode = plant::SensorMode::kCorner;
   StateBox goal;
+  /// Each tube the plant adopts brings its goal (Tube.goal), which replaces `goal`, and a
+  /// reached goal is left behind: a robot sent from goal to goal.
+  bool goal_from_tube = false;
   Eigen::Vector3d x0 = Eigen::Vector3d::Zero();  ///< true initial state (x, y, theta)
   std::uint64_t seed = 1;
 };

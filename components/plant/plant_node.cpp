@@ -264,16 +264,18 @@ int PlantNode::run(const std::atomic<bool>& stop, std::ostream& out, std::ostrea
     const std::int64_t now = node::wall_clock_ns();
     const bool goal = tick(now, due);
     print_events(out, err);
+    const bool waits = settings_.after_goal == PlantSettings::AfterGoal::kWait;
     if (goal && linger_until < 0) {
       linger_until = now + node::seconds_to_ns(settings_.linger_s);
       publish_status(now);
     }
-    if (goal && now >= linger_until) {
+    if (!goal) linger_until = -1;  // a new goal (after_goal: wait)
+    if (goal && !waits && now >= linger_until) {
       publish_status(now);
       out << "goal reached: exiting with status 0 (" << timing_text() << ")" << std::endl;
       return kExitGoalReached;
     }
-    if (!goal && now >= give_up && now >= tube_run_limit()) {
+    if (!goal && !waits && now >= give_up && now >= tube_run_limit()) {
       publish_status(now);
       err << "error: goal not reached within max_run_time_s = " << settings_.max_run_time_s
           << " s (or twice the tube's duration after it arrived): exiting with status 1"

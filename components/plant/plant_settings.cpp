@@ -97,6 +97,10 @@ const Table& table() {
        Table::number("max_run_time_s", &S::max_run_time_s, positive_up_to(kMaxSeconds), "s",
                      "exit 1 if the goal is not reached by then, or by twice a\n"
                      "longer tube's duration after the tube arrived"),
+       Table::choice("after_goal", &S::after_goal,
+                     {{"exit", S::AfterGoal::kExit}, {"wait", S::AfterGoal::kWait}},
+                     "at the goal: exit 0, or wait for the next tube and take its goal\n"
+                     "(goal to goal; then only SIGINT/SIGTERM end the run)"),
        Table::number("linger_s", &S::linger_s, between(0, kMaxSeconds), "s",
                      "keep publishing after the goal, then exit 0"),
        Table::choice(
@@ -137,6 +141,7 @@ ControllerSettings controller_settings(const Scenario& scenario, const PlantSett
   c.sensor = {scenario.sensor.x, scenario.sensor.y, scenario.sensor.theta};
   c.sensor_mode = settings.sensor_mode;
   c.goal = scenario.goal;
+  c.goal_from_tube = settings.after_goal == PlantSettings::AfterGoal::kWait;
   c.seed = settings.seed;
   if (settings.initial_state) {
     c.x0 = *settings.initial_state;

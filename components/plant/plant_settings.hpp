@@ -48,6 +48,9 @@ struct PlantSettings {
   /// Keep publishing this long after the goal is reached, so every reader gets the last
   /// samples, then exit 0 [s] (>= 0).
   double linger_s = 0.5;
+  /// At the goal: exit (a run to one goal), or wait for the next tube and take its goal (a
+  /// robot sent from goal to goal; runs until SIGINT/SIGTERM, max_run_time_s does not apply).
+  enum class AfterGoal { kExit, kWait } after_goal = AfterGoal::kExit;
   /// What "inside the tube" means to the plant's own check of every command (tube_check.hpp):
   /// it must be the tracker's `containment`, or honest commands are refused.
   tracking::CoverDims containment = tracking::CoverDims::kPose;

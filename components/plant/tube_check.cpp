@@ -94,6 +94,7 @@ PreparedTube TubeCheck::prepare(const msg::Tube& m) const {
     return out;
   }
   out.tube = std::move(t);
+  out.goal = state_box(m.goal);
   return out;
 }
 

@@ -84,6 +84,7 @@ std::string box_text(const StateBox& b);
 struct PreparedTube {
   std::uint64_t plan_id = 0;
   std::optional<Tube> tube;  ///< none: refused (problem says why)
+  StateBox goal;             ///< the tube's goal (Tube.goal; theta may be entire)
   std::string problem;
 };
 

@@ -176,8 +176,8 @@ TEST_P(MapPlanner, PlansAroundTheMapAndRefusesGoalsInOccupiedCells) {
       ASSERT_FALSE(meets) << "tube box " << k << " meets an obstacle";
     }
   }
-  EXPECT_GE(t.goal.x.lower, 5.25 - 0.3 - 1e-9);
-  EXPECT_LE(t.goal.x.upper, 5.25 + 0.3 + 1e-9);
+  EXPECT_GE(t.goal.x.lower, 5.25 - 0.5 - 1e-9);
+  EXPECT_LE(t.goal.x.upper, 5.25 + 0.5 + 1e-9);
   planner.signal(SIGINT);
   map_server.signal(SIGINT);
   EXPECT_EQ(planner.wait(30), 0) << planner.err();

@@ -65,6 +65,15 @@ TEST(GoalRequest, RefusalsNameTheOffendingValue) {
   EXPECT_NE(goal_from_pose(nan, s, {}).refusal.find("not finite"), std::string::npos);
 }
 
+TEST(GoalRequest, AGoalBoxThatCannotHoldATubeBoxIsRefused) {
+  // The tube's last box is the nominal end +- the tracking margin (0.25 m by default).
+  EXPECT_EQ(
+      goal_from_pose(pose(5, 8), world(), {"map", 0.25}).refusal,
+      "goal tolerance 0.25 m is not above the scenario's tracking margin (0.25 m, 0.25 m): no "
+      "tube box fits in the goal box; raise goal_tolerance_m");
+  EXPECT_TRUE(goal_from_pose(pose(5, 8), world(), {"map", 0.26}).goal);
+}
+
 TEST(GoalRequest, TheStartHoldsEveryLaterEnclosureOfTheStoppedRobot) {
   // Truth t; enclosures of width w from a sensor whose offset moves within the width.
   msg::StateEnclosure first;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "command_helpers.hpp"
 #include "core/interval/box.hpp"
 #include "core/model/dubins_car.hpp"
@@ -225,6 +227,52 @@ TEST(PlantController, ReachesTheGoalOnlyWhenBrakedInsideIt) {
                          kEpoch + 150 * kMs)
                 .refusal,
             Refusal::kFinished);
+}
+
+}  // namespace
+}  // namespace vtt::plant_node
+
+namespace vtt::plant_node {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// after_goal: wait. At the goal the plant refuses commands (the run to that goal is over); the
+// next tube it adopts brings its goal, and the robot moves again towards it.
+TEST(PlantController, GoalFromTubeTakesTheNextTubesGoalAfterArriving) {
+  ControllerSettings s = settings();
+  s.goal_from_tube = true;
+  PlantController p(s, kEpoch);
+  msg::Tube first = testing::wide_tube(1);
+  first.goal = {{0, 2}, {1.005, 3}, {-kInf, kInf}};
+  p.on_tube(first, kEpoch);
+  p.measure();
+  p.take_events();
+  EXPECT_EQ(p.settings().goal(1).lower(), 1.005);  // the tube's goal, not the scenario's
+  ASSERT_TRUE(p.on_command(make_command(1, 0.5, 0, kEpoch, 100 * kMs, kEpoch), kEpoch).accepted());
+  p.advance(kEpoch + 150 * kMs);
+  p.measure();
+  ASSERT_TRUE(p.goal_reached());
+  p.on_tube(first, kEpoch + 160 * kMs);  // the same plan again: nothing changes
+  EXPECT_TRUE(p.goal_reached());
+  msg::Tube second = testing::wide_tube(2);
+  second.goal = {{5, 6}, {5, 6}, {-kInf, kInf}};
+  p.on_tube(second, kEpoch + 170 * kMs);
+  EXPECT_FALSE(p.goal_reached());
+  EXPECT_EQ(p.settings().goal(0).lower(), 5.0);
+  EXPECT_EQ(p.state_text(), "waiting for commands");
+  EXPECT_TRUE(
+      p.on_command(make_command(2, 0.5, 0, kEpoch + 200 * kMs, 100 * kMs, kEpoch + 170 * kMs),
+                   kEpoch + 170 * kMs)
+          .accepted());
+}
+
+TEST(PlantController, WithoutGoalFromTubeTheScenariosGoalStays) {
+  PlantController p(settings(), kEpoch);
+  msg::Tube t = testing::wide_tube(1);
+  t.goal = {{5, 6}, {5, 6}, {-kInf, kInf}};
+  p.on_tube(t, kEpoch);
+  EXPECT_EQ(p.settings().goal(0).lower(), 8.0);
 }
 
 }  // namespace
