@@ -1,6 +1,7 @@
 // config/rviz/vtt.rviz: parses, fixed frame "map", every display subscribes to a topic vtt
 // publishes with QoS that matches the publisher's profile in config/qos/vtt.yaml (rviz would
-// otherwise show nothing, silently), and the planner's marker namespaces are all listed.
+// otherwise show nothing, silently), the planner's marker namespaces are all listed, and the
+// 2D Goal Pose tool publishes the planner's goals.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +12,7 @@
 
 #include "config/node_identity.hpp"
 #include "dds/transport/qos_profiles.hpp"
+#include "node/map_server_interface.hpp"
 #include "node/planner_interface.hpp"
 #include "node/plant_interface.hpp"
 #include "node/tracker_interface.hpp"
@@ -38,12 +40,34 @@ const std::map<std::string, Offer> kOffers = {
     {resolved("tracker", tracker_node::kMarkersTopic),
      {"markers", "rviz_default_plugins/MarkerArray"}},
     {resolved("plant", plant_node::kPoseMidpointTopic), {"default", "rviz_default_plugins/Pose"}},
+    {resolved("map_server", map_server_node::kMapTopic), {"map", "rviz_default_plugins/Map"}},
 };
 
 TEST(RvizConfig, TopicsAreTheDefaultNamespaceNames) {
   EXPECT_EQ(kOffers.count("/vtt/planner/markers"), 1U);
   EXPECT_EQ(kOffers.count("/vtt/tracker/markers"), 1U);
   EXPECT_EQ(kOffers.count("/vtt/pose_midpoint"), 1U);
+  EXPECT_EQ(kOffers.count("/map"), 1U);
+}
+
+// rviz's 2D Goal Pose tool publishes where the planner (goal_source: topic) reads its goals, with
+// QoS its "goal" reader accepts.
+TEST(RvizConfig, TheGoalToolPublishesThePlannersGoals) {
+  const YAML::Node root = YAML::LoadFile(kRoot + "/config/rviz/vtt.rviz");
+  const auto profiles = dds::load_qos_profiles(kRoot + "/config/qos/vtt.yaml");
+  const dds::QosProfile& reader = profiles.at("goal");
+  int tools = 0;
+  for (const auto& tool : root["Visualization Manager"]["Tools"]) {
+    if (tool["Class"].as<std::string>() != "rviz_default_plugins/SetGoal") continue;
+    ++tools;
+    EXPECT_EQ(tool["Topic"]["Value"].as<std::string>(),
+              resolved("planner", planner_node::kGoalTopic));
+    // The tool offers; the planner's reader must not ask for more.
+    const bool reliable = tool["Topic"]["Reliability Policy"].as<std::string>() == "Reliable";
+    EXPECT_TRUE(reliable || reader.reliability == dds::Reliability::kBestEffort);
+    EXPECT_EQ(reader.durability, dds::Durability::kVolatile);
+  }
+  EXPECT_EQ(tools, 1);
 }
 
 // A request matches an offer unless it asks for more (ros2-interop.md's compatibility rules).
